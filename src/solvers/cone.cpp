@@ -136,11 +136,22 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
                                    const Eigen::MatrixXd& Gt, const Eigen::VectorXd& r1,
                                    const Eigen::VectorXd& r2, double tolerance, Eigen::VectorXd& y,
                                    Eigen::VectorXd& dw) {
-  // min ½ yᵀKy − r1ᵀy subject to Gᵀy = r2 (G = Gt here): CG in the null space of Gᵀ, reached by
-  // the orthogonal projector Π = I − G (GᵀG)⁻¹ Gᵀ; the multipliers are dw = (GᵀG)⁻¹ Gᵀ (K y − r1).
-  const Eigen::MatrixXd GtG = Gt.transpose() * Gt;
-  const Eigen::LDLT<Eigen::MatrixXd> gram(GtG);
-  auto project = [&](Eigen::VectorXd& v) { v -= Gt * gram.solve(Gt.transpose() * v); };
+  // min ½ yᵀKy − r1ᵀy subject to Gᵀy = r2 (G = Gt here) by projected preconditioned CG (Gould,
+  // Hribar and Nocedal): the preconditioned residual is g = Π M⁻¹ r with the M-orthogonal projector
+  // onto the null space of Gᵀ, Π M⁻¹ = M⁻¹ − M⁻¹G (GᵀM⁻¹G)⁻¹ GᵀM⁻¹. M is the diagonal of K: the
+  // curvature λ_k/g_k of slip elements grows without bound where g_k → 0 at a contact edge, and
+  // the diagonal takes that spread out of the condition number. The multipliers are
+  // dw = (GᵀM⁻¹G)⁻¹ GᵀM⁻¹ (K y − r1).
+  Eigen::VectorXd Minv(m);
+  for (int i = 0; i < m; ++i) {
+    const Eigen::Matrix2d S = p_.A.self_block(col_el[i]);
+    Minv[i] = 1.0 / (col_v[i].dot(S * col_v[i]) + Cdiag[i]);
+  }
+  const Eigen::MatrixXd MG = Minv.asDiagonal() * Gt;
+  const Eigen::LDLT<Eigen::MatrixXd> gram(Gt.transpose() * MG);
+  auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& g) {
+    g = Minv.cwiseProduct(r) - MG * gram.solve(MG.transpose() * r);
+  };
   Eigen::VectorXd dF(2 * n_), AdF(2 * n_);
   auto applyK = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
     dF.setZero();
@@ -149,30 +160,35 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     out.resize(m);
     for (int i = 0; i < m; ++i) out[i] = col_v[i].dot(AdF.segment<2>(2 * col_el[i])) + Cdiag[i] * v[i];
   };
-  y = Gt * gram.solve(r2);  // satisfies the constraints
-  Eigen::VectorXd Ky(m), r(m), z(m), q(m);
+  y = MG * gram.solve(r2);  // satisfies the constraints
+  Eigen::VectorXd Ky(m), r(m), g(m), q(m);
   applyK(y, Ky);
-  r = r1 - Ky;
-  project(r);
-  const double r0 = std::max(r.norm(), 1e-300);
-  Eigen::VectorXd d = r;
-  double rr = r.squaredNorm();
+  r = Ky - r1;
+  precondition(r, g);
+  // Stop on the preconditioned residual norm rᵀg (the energy norm of the error, up to K's scale).
+  double rg = r.dot(g);
+  const double rg0 = std::max(rg, 1e-300);
+  Eigen::VectorXd b_pre;
+  precondition(r1, b_pre);
+  const double ref = std::max(rg0, r1.dot(b_pre));
+  Eigen::VectorXd d = -g;
   int it = 0;
   const int max_it = std::max(200, 4 * m);
-  for (; it < max_it && std::sqrt(rr) > tolerance * std::max(r0, r1.norm()); ++it) {
+  for (; it < max_it && rg > tolerance * tolerance * ref; ++it) {
     applyK(d, q);
-    project(q);
-    const double alpha = rr / d.dot(q);
+    const double alpha = rg / d.dot(q);
     y += alpha * d;
-    r -= alpha * q;
-    // Re-project now and then so rounding does not leave the null space.
-    if (it % 50 == 49) project(r);
-    const double rr_new = r.squaredNorm();
-    d = r + (rr_new / rr) * d;
-    rr = rr_new;
+    r += alpha * q;
+    precondition(r, g);
+    const double rg_new = r.dot(g);
+    d = -g + (rg_new / rg) * d;
+    rg = rg_new;
   }
+  // Rounding in g leaves y slightly off the constraints; put it back (the equilibrium residual
+  // is part of the convergence test, to 1e-10 of Σ g).
+  y += MG * gram.solve(r2 - Gt.transpose() * y);
   applyK(y, Ky);
-  dw = gram.solve(Gt.transpose() * (Ky - r1));
+  dw = gram.solve(MG.transpose() * (Ky - r1));
   return it;
 }
 
