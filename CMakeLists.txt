@@ -25,6 +25,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# FFTW's threaded transforms (same Debian package as libfftw3), used on request (TORSLIP_THREADS).
+find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
+find_package(Threads REQUIRED)
 
 # The physics and I/O library: every part of the data flow, one source file per part.
 file(GLOB TORSLIP_SOURCES CONFIGURE_DEPENDS src/*.cpp src/solvers/*.cpp)
@@ -34,7 +37,8 @@ target_include_directories(torslip_core PUBLIC include)
 target_compile_options(torslip_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(torslip_core PUBLIC TORSLIP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(torslip_core PUBLIC Eigen3::Eigen SUNDIALS::kinsol SUNDIALS::nvecserial
-                      yaml-cpp PkgConfig::FFTW3 ${HDF5_C_LIBRARIES})
+                      yaml-cpp ${FFTW3_THREADS_LIBRARY} PkgConfig::FFTW3 Threads::Threads
+                      ${HDF5_C_LIBRARIES})
 target_include_directories(torslip_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 if(TARGET yaml-cpp::yaml-cpp)
   target_link_libraries(torslip_core PUBLIC yaml-cpp::yaml-cpp)

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -37,6 +38,17 @@ std::mutex& planner_mutex() {
 // case (a very short run) loses at most a few seconds once.
 constexpr unsigned kPlannerFlags = FFTW_MEASURE;
 
+// Threads for the transforms of an mx × my lattice: one, unless the environment variable
+// TORSLIP_THREADS asks for more, and then only from fft_thread_min_cells cells on (smaller
+// transforms lose more to the threads' synchronisation than they gain). On the 2-core machine
+// of docs/PERFORMANCE.md two threads gain 0–7 % on lattices of 720² to 2268² (the transforms are
+// limited by memory bandwidth, not arithmetic), so the default stays at one.
+int transform_threads(int mx, int my) {
+  const char* env = std::getenv("TORSLIP_THREADS");
+  const int n = env ? std::max(1, std::atoi(env)) : 1;
+  return static_cast<long long>(mx) * my >= fft_thread_min_cells ? n : 1;
+}
+
 // Smallest even n >= m whose only prime factors are 2, 3, 5, 7: the sizes FFTW is fastest for.
 int smooth_size(int m) {
   for (int n = std::max(2, m + (m & 1));; n += 2) {
@@ -55,6 +67,7 @@ struct FftWorkspace {
   double* buf = nullptr;
   std::size_t dist = 0;  // doubles per array
   fftw_plan forward = nullptr, inverse = nullptr;
+  int threads = 1;  // FFTW threads of the two plans
 
   FftWorkspace(int mx, int my) {
     const int row = 2 * (mx / 2 + 1);
@@ -67,6 +80,9 @@ struct FftWorkspace {
     auto* spec = reinterpret_cast<fftw_complex*>(buf);
     const int cdist = static_cast<int>(dist / 2);
     std::lock_guard lock(planner_mutex());
+    static const bool threads_ready = fftw_init_threads() != 0;
+    threads = threads_ready ? transform_threads(mx, my) : 1;
+    fftw_plan_with_nthreads(threads);
     // Planning may overwrite the buffer (FFTW_MEASURE): it holds nothing yet.
     forward = fftw_plan_many_dft_r2c(2, n, 2, buf, real_embed, 1, static_cast<int>(dist), spec,
                                      complex_embed, 1, cdist, kPlannerFlags);
@@ -158,6 +174,8 @@ Eigen::Matrix2d FftInfluence::self_block(int k) const {
     throw std::out_of_range("FftInfluence::self_block: no such element");
   return self_;
 }
+
+int FftInfluence::threads() const { return work_ ? work_->threads : 1; }
 
 std::size_t FftInfluence::buffer_bytes() const {
   const std::size_t spectra = (kxx_.size() + kxy_.size() + kyy_.size()) * sizeof(double);

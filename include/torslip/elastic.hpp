@@ -84,6 +84,7 @@ class FftInfluence final : public InfluenceOperator {
   // No assembled matrix: nullptr (the default).
 
   int fft_nx() const { return mx_; }  // padded transform lattice
+  int threads() const;                // FFTW threads of its transforms
   int fft_ny() const { return my_; }
   std::size_t buffer_bytes() const;   // kernel spectra + transform buffers + element indices
 
@@ -94,6 +95,11 @@ class FftInfluence final : public InfluenceOperator {
   std::vector<double> kxx_, kxy_, kyy_;  // real kernel spectra (even/odd kernel), scaled 1/(Mx My)
   mutable std::unique_ptr<FftWorkspace> work_;  // written by apply()
 };
+
+// With TORSLIP_THREADS=n in the environment, transform lattices of at least this many cells run
+// FFTW's threaded transforms on n threads; smaller ones, and every lattice by default, use one
+// ("Threads" table of `torslip bench`, docs/PERFORMANCE.md).
+inline constexpr long long fft_thread_min_cells = 512LL * 512;
 
 // Which operator make_influence builds. automatic: dense below dense_fft_crossover elements
 // (its apply is a matrix-vector product and the solvers can read its columns), FFT above.

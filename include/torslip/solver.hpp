@@ -20,6 +20,21 @@
 
 namespace torslip {
 
+// Symmetries of the friction bounds g_k about the load centroid c̄. The half-spaces are isotropic,
+// so each is a symmetry of the whole step problem, and the rigid motion it fixes is not searched
+// for: a mirror about the line y = c̄_y gives a centre of rotation on that line (no translation
+// along x at c̄), a mirror about x = c̄_x one on that line, and symmetry under a half turn about
+// c̄ (both mirrors, or a point-symmetric contact) gives the centre c̄ itself.
+struct ContactSymmetry {
+  bool mirror_y_line = false;  // g(x, 2c̄_y − y) = g(x, y)
+  bool mirror_x_line = false;  // g(2c̄_x − x, y) = g(x, y)
+  bool half_turn = false;      // g(2c̄ − x) = g(x)
+  bool fixes_dx() const { return mirror_y_line || half_turn; }  // translation at c̄, x component
+  bool fixes_dy() const { return mirror_x_line || half_turn; }
+  // What the solvers leave out, in words (empty: nothing).
+  std::string left_out() const;
+};
+
 // What every solver sees: the grid, its influence operator and the friction bounds.
 struct ContactProblem {
   ContactProblem(const ContactGrid& grid, const InfluenceOperator& A);
@@ -31,6 +46,7 @@ struct ContactProblem {
   double rho = 0.0;           // 1/mean self-compliance, N/m: turns a slip into a force for residuals
   double max_moment = 0.0;    // largest moment the contact can carry: min_c Σ g_k |x_k − c|, N·m
   Eigen::Vector2d gross_slip_centre;  // the minimising c (weighted Fermat–Weber point), m
+  ContactSymmetry symmetry;   // found on the lattice, to 1e-9 of the largest g_k
   int size() const { return grid.size(); }
 };
 
@@ -91,6 +107,11 @@ class StepSolver {
 // The exact incremental solver (semismooth Newton on the stick/slip active set, docs/THEORY.md).
 std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem,
                                              const SolverConfig& config);
+
+// The axisymmetric ring path (include/torslip/axisym.hpp): the same incremental problem for one
+// circle in rings, by a primal–dual active set method; state.F holds (0, τ_i area_i) per ring.
+struct RingProblem;
+std::unique_ptr<StepSolver> make_axisym_solver(const RingProblem& problem, const SolverConfig& config);
 
 // The seed paper's procedure: force directions fixed by a pre-processor, the modified linear
 // program (restricted-basis simplex) and the centre-of-rotation iteration; total, moment control

@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "torslip/solver.hpp"
@@ -85,6 +86,9 @@ class ConeSolver final : public StepSolver {
   long cg_iterations_ = 0;
   // Above this many unknowns a Cholesky factorisation costs more than the CG products.
   static constexpr int kDirectLimit = 6000;
+  // Largest relative accuracy asked of a CG solve far from the solution (Eisenstat–Walker style
+  // forcing: the linear solve need only be a little more accurate than the Newton step).
+  static constexpr double kEtaMax = 1e-3;
 };
 
 bool ConeSolver::solve_direct(const Eigen::MatrixXd& A, int m, const std::vector<int>& col_el,
@@ -124,6 +128,11 @@ bool ConeSolver::solve_direct(const Eigen::MatrixXd& A, int m, const std::vector
     if (llt.info() != Eigen::Success) return false;
     X = llt.solve(rhs);
   }
+  if (nw == 0) {  // nothing to search for (twist control of a half-turn-symmetric contact)
+    dw.resize(0);
+    y = X.col(0);
+    return true;
+  }
   // Schur complement for the rigid motion: (G K⁻¹ Gᵀ) dw = r2 − G K⁻¹ r1.
   const Eigen::MatrixXd S = Gt.transpose() * X.rightCols(nw);
   dw = S.completeOrthogonalDecomposition().solve(r2 - Gt.transpose() * X.col(0));
@@ -148,9 +157,16 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     Minv[i] = 1.0 / (col_v[i].dot(S * col_v[i]) + Cdiag[i]);
   }
   const Eigen::MatrixXd MG = Minv.asDiagonal() * Gt;
-  const Eigen::LDLT<Eigen::MatrixXd> gram(Gt.transpose() * MG);
+  const bool constrained = Gt.cols() > 0;  // none: twist control of a half-turn-symmetric contact
+  Eigen::LDLT<Eigen::MatrixXd> gram;
+  if (constrained) gram.compute(Gt.transpose() * MG);
+  // M-weighted least-squares multipliers of the constraints for a vector v: (GᵀM⁻¹G)⁻¹ v.
+  auto gram_solve = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    return constrained ? Eigen::VectorXd(gram.solve(v)) : Eigen::VectorXd::Zero(0);
+  };
   auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& g) {
-    g = Minv.cwiseProduct(r) - MG * gram.solve(MG.transpose() * r);
+    g = Minv.cwiseProduct(r);
+    if (constrained) g -= MG * gram.solve(MG.transpose() * r);
   };
   Eigen::VectorXd dF(2 * n_), AdF(2 * n_);
   auto applyK = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
@@ -160,7 +176,7 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     out.resize(m);
     for (int i = 0; i < m; ++i) out[i] = col_v[i].dot(AdF.segment<2>(2 * col_el[i])) + Cdiag[i] * v[i];
   };
-  y = MG * gram.solve(r2);  // satisfies the constraints
+  y = constrained ? Eigen::VectorXd(MG * gram.solve(r2)) : Eigen::VectorXd::Zero(m);  // feasible
   Eigen::VectorXd Ky(m), r(m), g(m), q(m);
   applyK(y, Ky);
   r = Ky - r1;
@@ -186,9 +202,9 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
   }
   // Rounding in g leaves y slightly off the constraints; put it back (the equilibrium residual
   // is part of the convergence test, to 1e-10 of Σ g).
-  y += MG * gram.solve(r2 - Gt.transpose() * y);
+  if (constrained) y += MG * gram.solve(r2 - Gt.transpose() * y);
   applyK(y, Ky);
-  dw = gram.solve(MG.transpose() * (Ky - r1));
+  dw = gram_solve(MG.transpose() * (Ky - r1));
   return it;
 }
 
@@ -200,7 +216,13 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   if (twist_control) w[2] = L_ * (target.value - prev.motion.twist);
   const Eigen::Vector3d target_res(0.0, 0.0, twist_control ? 0.0 : target.value / L_);
-  const int nw = twist_control ? 2 : 3;
+  // The rigid-motion components searched for: the translation at the centroid less what the
+  // contact's symmetry fixes, and the rotation under moment control.
+  std::vector<int> free_w;
+  if (!p_.symmetry.fixes_dx()) free_w.push_back(0);
+  if (!p_.symmetry.fixes_dy()) free_w.push_back(1);
+  if (!twist_control) free_w.push_back(2);
+  const int nw = static_cast<int>(free_w.size());
 
   Eigen::VectorXd u(2 * n_), s(2 * n_), d0(2 * n_), Ad0(2 * n_);
   auto slips = [&](const Eigen::VectorXd& Fc, const Eigen::Vector3d& wc, Eigen::VectorXd& sc) {
@@ -262,11 +284,12 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       const Eigen::Vector2d v = col_v[i];
       if (is_slip[k]) Cdiag[i] = lambda[k] / p_.g[k];
       const Eigen::Vector3d Wv(v.x(), v.y(), (xh_[k] * v.y() - yh_[k] * v.x()) / L_);
-      Gt.row(i) = Wv.head(nw).transpose();
+      for (int c = 0; c < nw; ++c) Gt(i, c) = Wv[free_w[c]];
       r1[i] = v.x() * (s[2 * k] - Ad0[2 * k]) + v.y() * (s[2 * k + 1] - Ad0[2 * k + 1]);
     }
     const Eigen::Vector3d r2full = target_res - resultant(F + d0);
-    const Eigen::VectorXd r2 = r2full.head(nw);
+    Eigen::VectorXd r2(nw);
+    for (int c = 0; c < nw; ++c) r2[c] = r2full[free_w[c]];
 
     Eigen::VectorXd y, dw;
     if (Ad && m <= kDirectLimit) {
@@ -276,7 +299,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       }
     } else {
       // Inexact Newton: the linear solve need only be a little more accurate than the step.
-      const double eta = std::clamp(1e-2 * res.max(), 1e-14, 1e-4);
+      const double eta = std::clamp(1e-2 * res.max(), 1e-14, kEtaMax);
       cg_iterations_ += solve_projected_cg(m, col_el, col_v, Cdiag, Gt, r1, r2, eta, y, dw);
     }
 
@@ -295,7 +318,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       }
     }
     Eigen::Vector3d dw3 = Eigen::Vector3d::Zero();
-    dw3.head(nw) = dw;
+    for (int c = 0; c < nw; ++c) dw3[free_w[c]] = dw[c];
 
     // Backtracking on the natural-map merit; a semismooth Newton step is accepted when it
     // decreases it (or after the last halving, since the merit is not smooth).

@@ -271,7 +271,31 @@ StepReport PaperLpSolver::solve(const ContactState& prev, const StepTarget& targ
   Eigen::Vector2d u0 = Eigen::Vector2d::Zero(), R0;
   bool ok = residual(u0, R0);
   std::string how;
-  if (ok && R0.norm() > tol_) {
+  const ContactSymmetry& sym = p_.symmetry;
+  if (ok && R0.norm() > tol_ && !sym.half_turn && (sym.mirror_y_line != sym.mirror_x_line)) {
+    // A mirror line through the centroid holds the centre: the paper's linear interpolation is
+    // a secant iteration in one coordinate, along that line, on the component of Σ F across it
+    // (a turn about a centre moved along the line pushes across it; the component along the
+    // line vanishes by symmetry).
+    const int axis = sym.mirror_y_line ? 0 : 1, across = 1 - axis;
+    Eigen::Vector2d ua = u0, ub = u0, Ra = R0, Rb;
+    ub[axis] += 0.1;
+    ok = residual(ub, Rb);
+    int it = 0;
+    for (; ok && best_norm_ > tol_ && it < cfg_.max_iterations; ++it) {
+      const double slope = (Rb[across] - Ra[across]) / (ub[axis] - ua[axis]);
+      if (!(std::abs(slope) > 0.0)) {
+        fail_ = "the net force does not change along the symmetry line";
+        ok = false;
+        break;
+      }
+      Eigen::Vector2d uc = ub;
+      uc[axis] -= Rb[across] / slope;
+      ua = ub, Ra = Rb, ub = uc;
+      ok = residual(ub, Rb);
+    }
+    how = "secant along the symmetry line, " + std::to_string(it) + " iterations";
+  } else if (ok && R0.norm() > tol_) {
     // Two more starting centres, a tenth of the contact's radius away along x and y: their
     // secant is the linear interpolation of the paper, and the Picard iteration's matrix.
     const double delta = 0.1;

@@ -2,6 +2,7 @@
 // residual every solver is checked against.
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "torslip/solver.hpp"
 
@@ -44,7 +45,46 @@ Eigen::Vector2d fermat_weber(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
   return c;
 }
 
+// Whether the element set and its g are unchanged by the lattice map (ix, iy) → (Jx − ix, Jy − iy)
+// (a coefficient J < 0: that coordinate is kept), J = 2(c̄ − x0)/h, which must be an integer.
+bool lattice_symmetric(const ContactGrid& grid, const Eigen::VectorXd& g, const Eigen::Vector2d& c,
+                       bool flip_x, bool flip_y) {
+  const int n = grid.size();
+  if (grid.ix.size() != n || grid.iy.size() != n || n == 0 || !(grid.h > 0.0)) return false;
+  auto twice = [&](double ci, double x0, long long& J) {
+    const double t = 2.0 * (ci - x0) / grid.h;
+    J = std::llround(t);
+    return std::abs(t - static_cast<double>(J)) <= 1e-9 * std::max(1.0, std::abs(t));
+  };
+  long long Jx = 0, Jy = 0;
+  if (flip_x && !twice(c.x(), grid.x0, Jx)) return false;
+  if (flip_y && !twice(c.y(), grid.y0, Jy)) return false;
+  auto key = [](long long i, long long j) { return (i << 32) ^ (j & 0xffffffffLL); };
+  std::unordered_map<long long, int> at;
+  at.reserve(2 * static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) at.emplace(key(grid.ix[k], grid.iy[k]), k);
+  const double tol = 1e-9 * g.cwiseAbs().maxCoeff();
+  for (int k = 0; k < n; ++k) {
+    const long long i = flip_x ? Jx - grid.ix[k] : grid.ix[k];
+    const long long j = flip_y ? Jy - grid.iy[k] : grid.iy[k];
+    const auto it = at.find(key(i, j));
+    if (it == at.end() || std::abs(g[it->second] - g[k]) > tol) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::string ContactSymmetry::left_out() const {
+  if (half_turn || (mirror_x_line && mirror_y_line))
+    return "symmetric under a half turn about the load centroid: the centre of rotation is the centroid, "
+           "the translation is not searched for";
+  if (mirror_y_line)
+    return "mirror-symmetric about the line y = centroid y: the centre of rotation is searched along that line only";
+  if (mirror_x_line)
+    return "mirror-symmetric about the line x = centroid x: the centre of rotation is searched along that line only";
+  return "";
+}
 
 ContactProblem::ContactProblem(const ContactGrid& grid_, const InfluenceOperator& A_)
     : grid(grid_), A(A_) {
@@ -61,6 +101,11 @@ ContactProblem::ContactProblem(const ContactGrid& grid_, const InfluenceOperator
   for (int k = 0; k < n; ++k) self += A.self_block(k).trace() / 2.0;
   rho = n / self;
   gross_slip_centre = fermat_weber(grid.x, grid.y, g, centroid, radius);
+  if (g.allFinite()) {
+    symmetry.mirror_y_line = lattice_symmetric(grid, g, centroid, false, true);
+    symmetry.mirror_x_line = lattice_symmetric(grid, g, centroid, true, false);
+    symmetry.half_turn = lattice_symmetric(grid, g, centroid, true, true);
+  }
   max_moment = 0.0;
   for (int k = 0; k < n; ++k)
     max_moment += g[k] * std::hypot(grid.x[k] - gross_slip_centre.x(), grid.y[k] - gross_slip_centre.y());
