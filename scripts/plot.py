@@ -1232,7 +1232,8 @@ def plot_study(path, outdir):
     ax.set_ylabel("|relative twist error| at the last step")
     ax.grid(True, which="both", color="0.9", lw=0.5)
     ax.legend(fontsize=8, title="solver", title_fontsize=8)
-    ax.set_title("error against wall time (labels: grid n)", fontsize=10)
+    labels = "grid n; axisym: rings" if "axisym" in by else "grid n"
+    ax.set_title(f"error against wall time (labels: {labels})", fontsize=10)
     stem = os.path.splitext(os.path.basename(path))[0]
     outdir = outdir or os.path.dirname(os.path.abspath(path))
     os.makedirs(outdir, exist_ok=True)

@@ -43,11 +43,11 @@ def table(rows, columns):
     return head
 
 
-def budget(rows, seconds):
-    """Smallest final twist error of the cone solver among the runs that took at most `seconds`."""
+def budget(rows, seconds, solver="cone"):
+    """Smallest final twist error of `solver` among the runs that took at most `seconds`."""
     best = None
     for r in rows:
-        if r["solver"] != "cone" or r.get("failure"):
+        if r["solver"] != solver or r.get("failure"):
             continue
         t, e = num(r["wall_time"]), num(r["twist_error_final"])
         if t is not None and e is not None and t <= seconds:
@@ -56,8 +56,8 @@ def budget(rows, seconds):
     return best
 
 
-def order_summary(rows):
-    orders = [num(r["observed_order"]) for r in rows if r["solver"] == "cone" and num(r["observed_order"]) is not None]
+def order_summary(rows, solver="cone"):
+    orders = [num(r["observed_order"]) for r in rows if r["solver"] == solver and num(r["observed_order"]) is not None]
     if not orders:
         return "not available"
     return (f"between {min(orders):.2f} and {max(orders):.2f} from one grid to the next, "
@@ -77,7 +77,21 @@ def main():
         ("uniform_circle", "The uniformly loaded circle", "configs/validation/uniform_circle.yaml",
          "A circle of radius 1 mm under 1 GPa uniform pressure, f = 0.1, loaded to 0.6 of 2fPa/3 in 12 "
          "steps; the reference is the uniform-pressure partial-slip solution."),
+        ("lubkin_axisym", "The Lubkin ramp in rings (the axisymmetric path)", "configs/lubkin_axisym.yaml",
+         "The scene of the Lubkin ramp above solved on the axisymmetric path (`solver.method: axisym`, which "
+         "`auto` picks for one circle without fields; docs/THEORY.md): the grid value is the number of rings "
+         "across the radius, and one ring at the stick radius is about a/n wide. A ring sticks or slips "
+         "whole, so the final error depends on where the stick boundary falls in its ring and is not a "
+         "smooth function of n: the observed orders and the Richardson column are noisy here, and the "
+         "largest error over the ramp is the steadier measure. The plot sets these runs beside the "
+         "square elements' runs of the same ramp above."),
+        ("deresiewicz_loop_axisym", "The Deresiewicz loop in rings", "configs/validation/deresiewicz_loop.yaml",
+         "The Deresiewicz loop above on the axisymmetric path (`--solvers axisym`)."),
+        ("uniform_circle_axisym", "The uniformly loaded circle in rings", "configs/validation/uniform_circle.yaml",
+         "The uniformly loaded circle above on the axisymmetric path (`--solvers axisym`)."),
     ]
+    plots = {"lubkin_axisym": ("lubkin_cone_axisym_study",
+                               "error against run time of the Lubkin ramp, square elements (cone) and rings (axisym)")}
     cols = [("grid_n", "n across", "i"), ("elements", "elements", "i"), ("wall_time", "wall time (s)", "t"),
             ("iterations", "Newton iterations", "i"), ("twist_error_final", "twist error, final", "pct"),
             ("twist_error_max", "twist error, max over steps", "pct"),
@@ -95,7 +109,8 @@ def main():
             "monotonic history, relative at each step); *final* is at the last step, *max* the largest over "
             "the recorded steps;\n"
             "- **stick radius error**: |√(A_stick/π) − c_exact| / a over the first (monotonic) loading, "
-            "A_stick the area of the elements in stick; one element is h/a = 2/n;\n"
+            "A_stick the area of the elements in stick; one element is h/a = 2/n (rings: a ring at radius r "
+            "is (3/2)(1 − u)^{1/2} a/n wide, 1 − u = (1 − r/a)^{2/3});\n"
             "- **traction RMS error**: the area-weighted RMS of the element's mean traction (force over "
             "its area inside the contact) minus the closed-form circumferential traction at its centre, "
             "over f p0, at the last step of a monotonic history;\n"
@@ -107,22 +122,32 @@ def main():
         if not os.path.exists(path):
             continue
         rows = read(path)
-        present = [c for c in cols if c[0] in rows[0] and any(r[c[0]] not in ("", None) for r in rows)]
+        solver = rows[0]["solver"]
+        rings = solver == "axisym"
+        shown = cols
+        if rings:
+            # On rings the grid value is the ring count, which is also the number of elements.
+            shown = [("grid_n", "rings", "i")] + [c for c in cols if c[0] not in ("grid_n", "elements")]
+        present = [c for c in shown if c[0] in rows[0] and any(r[c[0]] not in ("", None) for r in rows)]
         text.append(f"\n## {title}\n\n{what}\n\n```\nbuild/torslip study {scene} ...   # see scripts/validate.sh\n```\n\n")
         text.append(table(rows, present))
-        text.append(f"\nObserved order of the final twist error: {order_summary(rows)}.\n")
+        text.append(f"\nObserved order of the final twist error: {order_summary(rows, solver)}.\n")
         png = f"validation/{key}_study_error_vs_time.png"
         if os.path.exists(os.path.join(os.path.dirname(out), png)):
             text.append(f"\n![error against run time, {title}]({png})\n")
+        if key in plots:
+            png = f"validation/{plots[key][0]}_error_vs_time.png"
+            if os.path.exists(os.path.join(os.path.dirname(out), png)):
+                text.append(f"\n![{plots[key][1]}]({png})\n")
         lines = []
         for s in (0.1, 1.0, 10.0):
-            b = budget(rows, s)
+            b = budget(rows, s, solver)
             if b is None:
                 lines.append(f"| {s:g} s | no run that short |")
             else:
                 e, r = b
-                lines.append(f"| {s:g} s | {fmt(e, 'pct')} (n = {r['grid_n']}, {r['elements']} elements, "
-                             f"{float(r['wall_time']):.3g} s) |")
+                size = f"{r['grid_n']} rings" if rings else f"n = {r['grid_n']}, {r['elements']} elements"
+                lines.append(f"| {s:g} s | {fmt(e, 'pct')} ({size}, {float(r['wall_time']):.3g} s) |")
         text.append("\nAccuracy for a run-time budget (the smallest final twist error among the runs that "
                     "took at most that long, whole run including set-up):\n\n| budget | final twist error |\n|---|---|\n"
                     + "\n".join(lines) + "\n")

@@ -1,8 +1,11 @@
 // `torslip bench`: the influence operators timed on circular contacts from 10³ to 10⁶ elements.
 #include "torslip/bench.hpp"
+#include "torslip/driver.hpp"
 #include "torslip/output.hpp"
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -141,6 +144,165 @@ void run_extra(const BenchOptions& o, const ContactGrid& g, const InfluenceOpera
   }
 }
 
+// ---- whole load steps ----
+
+// The seed paper's spheres (configs/lubkin.yaml) with the solver and history given.
+std::string sphere_scene(const std::string& grid, const std::string& solver, const std::string& history) {
+  return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
+         "contact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\ngrid: " + grid + "\n"
+         "history:\n  control: moment\n  segments:\n" + history +
+         "solver: " + solver + "\noutput:\n  fields: []\n";
+}
+
+struct StepRun {
+  bool ok = false;
+  int elements = 0, steps = 0, iterations = 0;
+  double setup = 0.0;      // s, wall: grid, operator (FFTW planning), problem
+  double step_sum = 0.0;   // s, wall, over the steps
+  double step_max = 0.0;
+  double twist = 0.0;      // at the end
+  double peak_mib = 0.0;   // the child's peak resident memory
+  char why[256] = {};
+};
+
+// Runs the scene in a child process (so that its peak memory is its own and a failure cannot
+// take the bench down) and returns what it measured.
+StepRun run_in_child(const std::string& yaml) {
+  StepRun r;
+  int fd[2];
+  if (pipe(fd) != 0) {
+    std::snprintf(r.why, sizeof r.why, "pipe failed");
+    return r;
+  }
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    StepRun c;
+    try {
+      const SceneConfig scene = parse_scene(yaml, "bench.yaml");
+      Simulation sim(scene);
+      c.elements = sim.grid().size();
+      c.setup = sim.setup_time();
+      std::string message;
+      const int status = sim.run(
+          [&](const StepData& d) {
+            ++c.steps;
+            c.iterations += d.iterations;
+            c.step_sum += d.wall_time;
+            c.step_max = std::max(c.step_max, d.wall_time);
+          },
+          nullptr, message);
+      c.twist = sim.state().motion.twist;
+      c.ok = status == exit_done;
+      if (!c.ok) std::snprintf(c.why, sizeof c.why, "%s", message.c_str());
+    } catch (const std::exception& e) {
+      std::snprintf(c.why, sizeof c.why, "%s", e.what());
+    }
+    const ssize_t w = write(fd[1], &c, sizeof c);
+    _exit(w == static_cast<ssize_t>(sizeof c) ? 0 : 1);
+  }
+  close(fd[1]);
+  if (pid < 0) {
+    close(fd[0]);
+    std::snprintf(r.why, sizeof r.why, "fork failed");
+    return r;
+  }
+  StepRun c;
+  const ssize_t got = read(fd[0], &c, sizeof c);
+  close(fd[0]);
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  if (got != static_cast<ssize_t>(sizeof c)) {
+    std::snprintf(r.why, sizeof r.why, "the child process ended without a result (status %d)", status);
+    return r;
+  }
+  c.peak_mib = ru.ru_maxrss / 1024.0;  // KiB on Linux
+  return c;
+}
+
+void step_section(const BenchOptions& o, std::ostream& out) {
+  out << "## Load steps\n\n"
+         "The seed paper's spheres (configs/lubkin.yaml: steel, R = 25 mm, P = 9600 N, f = 0.1,\n"
+         "largest moment 0.523 N*m) loaded in one step from the unloaded state to 0.26 N*m, about\n"
+         "half the largest moment: every element starts in stick, so it is the hardest step of a\n"
+         "ramp. Each row runs in a child process of its own: peak memory is that process's peak\n"
+         "resident memory (grid, operator, solver and all), time per step is wall time (set-up,\n"
+         "the grid, operator and FFTW planning, is apart). N: elements (rings for axisym).\n\n"
+         "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | peak memory (MiB) | twist (rad) |\n"
+         "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  const std::string one_step = "    - ramp: {to: 0.26, steps: 1}\n";
+  std::vector<std::pair<double, double>> fft_pts, fft_pts_1e4, dense_pts, ring_pts;
+  auto row = [&](const char* solver, const char* op, const StepRun& r) {
+    out << "| " << solver << " | " << op << " | ";
+    if (!r.ok) {
+      out << "- | - | - | - | - | failed: " << r.why << " |\n";
+      return;
+    }
+    out << r.elements << " | " << sig3(r.setup) << " | " << sig3(r.step_sum / std::max(1, r.steps)) << " | "
+        << r.iterations << " | " << sig3(r.peak_mib) << " | " << std::setprecision(6) << r.twist << " |\n";
+    out.flush();
+  };
+  for (int target : o.step_sizes) {
+    const int n = std::max(2, static_cast<int>(std::lround(std::sqrt(4.0 * target / std::numbers::pi))));
+    const std::string grid = "{n: " + std::to_string(n) + "}";
+    if (target <= o.step_dense_max) {
+      const StepRun d = run_in_child(sphere_scene(grid, "{method: cone, operator: dense}", one_step));
+      row("cone", "dense", d);
+      if (d.ok) dense_pts.emplace_back(d.elements, d.step_sum);
+    }
+    const StepRun f = run_in_child(sphere_scene(grid, "{method: cone, operator: fft}", one_step));
+    row("cone", "fft", f);
+    if (f.ok) {
+      fft_pts.emplace_back(f.elements, f.step_sum);
+      if (f.elements >= 9000) fft_pts_1e4.emplace_back(f.elements, f.step_sum);
+    }
+  }
+  for (int rings : o.step_rings) {
+    const StepRun a = run_in_child(
+        sphere_scene("{n: 24}", "{method: axisym, rings: " + std::to_string(rings) + "}", one_step));
+    row("axisym", "rings", a);
+    if (a.ok) ring_pts.emplace_back(a.elements, a.step_sum);
+  }
+  out << "\nFitted slope of log(time per step) against log(N):";
+  auto slope = [&out](const char* name, const std::vector<std::pair<double, double>>& pts) {
+    out << "\n- " << name << ": ";
+    if (auto s = loglog_slope(pts))
+      out << fixed(*s, 2) << " (N = " << fixed(pts.front().first, 0) << " to " << fixed(pts.back().first, 0) << ")";
+    else
+      out << "fewer than two rows";
+  };
+  slope("cone, dense", dense_pts);
+  slope("cone, FFT", fft_pts);
+  slope("cone, FFT, from 10^4 on", fft_pts_1e4);
+  slope("axisym (rings)", ring_pts);
+  out << "\n";
+
+  if (o.cycle_n > 0) {
+    const std::string cycle = "    - cycle: {amplitude: 0.4, mean: 0.0, cycles: 1, steps_per_cycle: " +
+                              std::to_string(o.cycle_steps) + ", shape: sine}\n";
+    out << "\n### A moment cycle\n\nOne sine cycle of amplitude 0.4 N*m (0.76 of the largest moment) in "
+        << o.cycle_steps << " steps, from the unloaded state:\n\n"
+        << "| solver | operator | N | set-up (s) | mean time per step (s) | longest step (s) | total (s) | Newton iterations | peak memory (MiB) |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    auto cycle_row = [&](const char* solver, const char* op, const StepRun& r) {
+      out << "| " << solver << " | " << op << " | ";
+      if (!r.ok) {
+        out << "- | - | - | - | - | - | failed: " << r.why << " |\n";
+        return;
+      }
+      out << r.elements << " | " << sig3(r.setup) << " | " << sig3(r.step_sum / std::max(1, r.steps)) << " | "
+          << sig3(r.step_max) << " | " << sig3(r.setup + r.step_sum) << " | " << r.iterations << " | "
+          << sig3(r.peak_mib) << " |\n";
+      out.flush();
+    };
+    cycle_row("cone", "fft", run_in_child(sphere_scene("{n: " + std::to_string(o.cycle_n) + "}",
+                                                      "{method: cone, operator: fft}", cycle)));
+    cycle_row("axisym", "rings", run_in_child(sphere_scene("{n: 24}", "{method: axisym}", cycle)));
+  }
+  out << "\n";
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o, std::ostream& out) {
@@ -148,6 +310,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
   const Compliance c = bench_compliance();
   double load[1] = {0.0};
   const bool have_load = getloadavg(load, 1) == 1;
+  // First, while this process is small: the children start from a copy of it.
+  if (!o.step_sizes.empty() || !o.step_rings.empty() || o.cycle_n > 0) step_section(o, out);
 
   out << "## Influence operator\n\n";
   out << "Circular contact, steel on steel (E = 207 GPa, nu = 0.3), square elements; N is the\n"

@@ -25,6 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using YAML::Node;
 
+// The words of solver.method, in the order of enum Method.
+const char* const method_names[] = {"auto", "cone", "paper-lp", "paper-nlp", "axisym"};
+
 std::string child(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
@@ -770,15 +773,21 @@ void read_history(const Reader& r, const Node& n, HistoryConfig& history) {
 // solver, output
 
 void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
-  const Map m(r, n, "solver", {"method", "operator", "tolerance", "max_iterations", "max_bisections"});
+  const Map m(r, n, "solver", {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings"});
   solver.mark = r.mark(n);
   if (m.has("method")) {
     solver.method = static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",
-                                               {"auto", "cone", "paper-lp", "paper-nlp"}));
+                                               std::vector<std::string>(std::begin(method_names), std::end(method_names))));
+    solver.method_mark = r.mark(*m.get("method"));
   }
   if (m.has("operator")) {
     solver.operator_kind = static_cast<OperatorChoice>(
         r.word(*m.get("operator"), m.path("operator"), "operator", {"auto", "dense", "fft"}));
+    solver.operator_mark = r.mark(*m.get("operator"));
+  }
+  if (m.has("rings")) {
+    solver.rings = m.integer("rings", 2, max_rings);
+    solver.rings_mark = r.mark(*m.get("rings"));
   }
   if (m.has("tolerance")) {
     const Node t = *m.get("tolerance");
@@ -804,6 +813,7 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
   if (m.has("fields")) {
     const Node list = *m.get("fields");
     const std::string key = m.path("fields");
+    output.fields_mark = r.mark(list);
     if (!list.IsSequence())
       r.fail(list, key, "expected a list of traction, state, got " + describe(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -843,6 +853,10 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   read_history(r, m.require("history"), scene.history);
   if (m.has("solver")) read_solver(r, *m.get("solver"), scene.solver);
   if (m.has("output")) read_output(r, *m.get("output"), scene.output);
+  // Marks of keys left out point at the section that would hold them, else at the file.
+  for (Mark* k : {&scene.solver.method_mark, &scene.solver.operator_mark, &scene.solver.rings_mark})
+    if (k->line == 0) *k = scene.solver.mark.line ? scene.solver.mark : Mark{r.file(), 1, 1};
+  resolved_method(scene);  // a solver choice the scene cannot take is bad input now, not at set-up
   return scene;
 }
 
@@ -866,6 +880,58 @@ struct DocumentCounter final : YAML::EventHandler {
 };
 
 }  // namespace
+
+std::string axisymmetric_contact_obstacle(const SceneConfig& scene) {
+  if (scene.contact.hertz) return "";
+  const auto& regions = scene.contact.regions;
+  if (regions.size() != 1)
+    return "the contact has " + std::to_string(regions.size()) + " regions, not one circle";
+  const char* shapes[] = {"circle", "ellipse", "rectangle", "polygon"};
+  if (regions[0].shape != Shape::circle)
+    return std::string("the contact is a ") + shapes[static_cast<int>(regions[0].shape)] + ", not a circle";
+  return "";  // a circle takes uniform or Hertz pressure only, both axisymmetric
+}
+
+Method resolved_method(const SceneConfig& scene) {
+  const SolverConfig& s = scene.solver;
+  if (s.rings > max_rings)  // the scene file refuses it; a study's --grids may ask for it
+    throw InputError(s.rings_mark, "solver.rings",
+                     "must be between 2 and " + std::to_string(max_rings) + ", got " + std::to_string(s.rings));
+  const bool fields = scene.output.traction || scene.output.state;
+  const std::string contact = axisymmetric_contact_obstacle(scene);
+  if (s.method == Method::axisym) {
+    if (!contact.empty())
+      throw InputError(s.method_mark, "solver.method",
+                       "axisym solves one circle with an axisymmetric pressure in rings (contact.hertz, or a "
+                       "single circle region with uniform or Hertz pressure), but " + contact +
+                           "; use method: cone (or auto) for this contact");
+    if (fields)
+      throw InputError(scene.output.fields_mark, "output.fields",
+                       "method axisym records no per-element field: the traction and state maps need the 2D "
+                       "grid; use fields: [] with axisym, or method: cone (or auto) for the maps");
+    if (s.operator_kind != OperatorChoice::automatic)
+      throw InputError(s.operator_mark, "solver.operator",
+                       "method axisym has no influence operator to choose (the rings have their own "
+                       "matrix); leave operator out, or use method: cone for the 2D grid");
+    return Method::axisym;
+  }
+  Method m = s.method;
+  std::string why_not;  // why auto keeps the 2D grid
+  if (m == Method::automatic) {
+    why_not = !contact.empty() ? contact
+              : fields          ? std::string("it asks for fields in output.fields")
+              : s.operator_kind != OperatorChoice::automatic ? std::string("it sets solver.operator")
+                                                             : std::string();
+    m = why_not.empty() ? Method::axisym : Method::cone;
+  }
+  if (m != Method::axisym && s.rings > 0)
+    throw InputError(s.rings_mark, "solver.rings",
+                     "rings apply to the axisymmetric ring path, which this scene does not take (" +
+                         (why_not.empty() ? "solver.method is " + std::string(method_names[static_cast<int>(m)])
+                                          : why_not) +
+                         "); leave rings out, or see solver.method: axisym in docs/SCENE.md");
+  return m;
+}
 
 SceneConfig parse_scene(const std::string& text, const std::string& name,
                         const std::string& base_dir) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "torslip/axisym.hpp"
 #include "torslip/elastic.hpp"
 #include "torslip/history.hpp"
 #include "torslip/output.hpp"
@@ -74,11 +75,34 @@ void solve_split(StepSolver& solver, const ContactState& from, double from_value
 
 }  // namespace
 
+Simulation::~Simulation() = default;
+
 Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  grid_ = build_grid(scene_);
+  method_ = resolved_method(scene_);
   const Compliance compliance = pair_compliance(scene_.body1, scene_.body2);
+  if (method_ == Method::axisym) {
+    // One circle in rings: no 2D grid, operator or ContactProblem (`grid` is not used).
+    rings_ = std::make_unique<Rings>(build_rings(scene_, scene_.solver.rings > 0 ? scene_.solver.rings : default_rings));
+    grid_ = ring_grid(*rings_);
+    // Torsion depends on G alone: c = Σ 1/G_i = Σ (1 − ν_i)/G_i + Σ ν_i/G_i.
+    ring_problem_ = std::make_unique<RingProblem>(*rings_, compliance.a + compliance.b);
+    operator_name_ = "none (rings)";
+    max_moment_ = ring_problem_->max_moment;
+    gross_slip_centre_ = rings_->centre;
+    if (!ring_problem_->C.allFinite() || !ring_problem_->bound.allFinite() || !std::isfinite(max_moment_) ||
+        !std::isfinite(ring_problem_->rho_mean) || !(ring_problem_->rho_mean > 0.0))
+      throw SolverError("at set-up, before step 0: the rings' friction bounds, largest moment or influence "
+                        "coefficients are not finite numbers (non-finite: the load, moduli or sizes overflow double "
+                        "precision)");
+    solver_ = make_axisym_solver(*ring_problem_, scene_.solver);
+    targets_ = expand_history(scene_.history);
+    state_ = ContactState::unloaded(grid_.size());
+    setup_time_ = std::chrono::duration<double>(clock::now() - t0).count();
+    return;
+  }
+  grid_ = build_grid(scene_);
   OperatorKind kind = OperatorKind::dense;
   switch (scene_.solver.operator_kind) {
     case OperatorChoice::dense: kind = OperatorKind::dense; break;
@@ -112,6 +136,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   }
   operator_name_ = A_->dense() ? "dense" : "fft";
   problem_ = std::make_unique<ContactProblem>(grid_, *A_);
+  max_moment_ = problem_->max_moment;
+  gross_slip_centre_ = problem_->gross_slip_centre;
   // A scene whose numbers overflow (a load of 1e300 N, a modulus of 1e-308 Pa) cannot be solved:
   // say so before any step, and never print or store the non-finite values.
   if (!problem_->g.allFinite() || !std::isfinite(problem_->max_moment) || !std::isfinite(problem_->rho) ||
@@ -119,8 +145,9 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     throw SolverError("at set-up, before step 0: the scene's friction bounds, largest moment or element "
                       "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
   targets_ = expand_history(scene_.history);
-  switch (scene_.solver.method) {
+  switch (method_) {
     case Method::automatic:
+    case Method::axisym:  // resolved above
     case Method::cone: solver_ = make_cone_solver(*problem_, scene_.solver); break;
     case Method::paper_lp: solver_ = make_paper_lp_solver(*problem_, scene_.solver); break;
     case Method::paper_nlp: solver_ = make_paper_nlp_solver(*problem_, scene_.solver); break;
@@ -155,12 +182,12 @@ int Simulation::run(const std::function<void(const StepData&)>& on_step,
       return exit_interrupted;
     }
     const Target& tg = targets_[i];
-    if (control == Control::moment && std::abs(tg.value) >= problem_->max_moment) {
+    if (control == Control::moment && std::abs(tg.value) >= max_moment_) {
       std::ostringstream m;
       m << std::setprecision(6) << "gross slip at step " << i << ": the target moment " << tg.value
-        << " N*m is beyond the largest moment the contact can carry, " << problem_->max_moment
-        << " N*m (centre of gross slip (" << problem_->gross_slip_centre.x() << ", "
-        << problem_->gross_slip_centre.y() << ") m); the moment reached is " << state_.M
+        << " N*m is beyond the largest moment the contact can carry, " << max_moment_
+        << " N*m (centre of gross slip (" << gross_slip_centre_.x() << ", "
+        << gross_slip_centre_.y() << ") m); the moment reached is " << state_.M
         << " N*m; the files hold every finished step";
       message = m.str();
       return exit_gross_slip;
@@ -199,7 +226,7 @@ int Simulation::run(const std::function<void(const StepData&)>& on_step,
 int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const ContactProblem& problem = sim.problem();
+  const bool axisym = sim.method() == Method::axisym;
   const std::vector<Target>& targets = sim.targets();
   const Control control = scene.history.control;
   const int n_regions = static_cast<int>(grid.region_area.size());
@@ -225,8 +252,8 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
                           : !scene.output.csv.empty() ? scene.output.csv
                                                       : default_output(scene, ".csv");
   std::ostringstream mm;
-  mm << std::setprecision(17) << problem.max_moment;
-  const std::vector<std::pair<std::string, std::string>> attrs = {
+  mm << std::setprecision(17) << sim.max_moment();
+  std::vector<std::pair<std::string, std::string>> attrs = {
       {"config", scene.text},
       {"version", TORSLIP_VERSION},
       {"solver", sim.solver().name()},
@@ -237,7 +264,13 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
       {"units", "SI: m, N, Pa, rad, N*m, J, s"},
       {"title", scene.title},
       {"control", control == Control::moment ? "moment" : "twist"},
-      {"max_moment", mm.str()}};
+      {"max_moment", mm.str()},
+      {"geometry", axisym ? "axisymmetric rings: element i is ring i, /grid/r_inner <= r <= /grid/r_outer about "
+                            "the circle's centre (/grid attributes x0, y0); /grid/x - x0 is its moment radius "
+                            "(2/3)(r_outer^3 - r_inner^3)/(r_outer^2 - r_inner^2), /grid/y = y0, and its force is "
+                            "circumferential (the y component)"
+                          : "square elements of side h on one lattice: /grid/x, /grid/y are their centres"}};
+  if (axisym) attrs.push_back({"rings", std::to_string(grid.size())});
   // An output path from the scene that cannot be written is bad input at its key.
   auto open_output = [&](auto make, bool from_scene, const Mark& mark, const char* key) {
     try {
@@ -257,11 +290,16 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
   CsvRecorder& csv_rec = *csv_ptr;
 
   if (!opt.quiet) {
-    log << "torslip " << TORSLIP_VERSION << ": " << (scene.title.empty() ? scene.path : scene.title) << "\n"
-        << "  " << grid.size() << " elements (h = " << grid.h << " m), " << targets.size() << " steps, "
-        << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in " << std::setprecision(3) << sim.setup_time() << " s\n"
-        << "  largest moment the contact can carry: " << std::setprecision(6) << problem.max_moment
-        << " N*m\n";
+    log << "torslip " << TORSLIP_VERSION << ": " << (scene.title.empty() ? scene.path : scene.title) << "\n";
+    if (axisym)
+      log << "  axisymmetric path: " << grid.size() << " rings across the radius (a = " << sim.rings()->rings.a
+          << " m; the grid key is not used), " << targets.size() << " steps, " << sim.solver().name()
+          << " solver, set up in " << std::setprecision(3) << sim.setup_time() << " s\n";
+    else
+      log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << targets.size() << " steps, "
+          << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
+          << std::setprecision(3) << sim.setup_time() << " s\n";
+    log << "  largest moment the contact can carry: " << std::setprecision(6) << sim.max_moment() << " N*m\n";
   }
 
   const double total_area = grid.area.sum();
@@ -275,7 +313,7 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
     // the rotation is zero against the largest twist seen so far (a pure translation or none).
     auto centre = [&](const RigidMotion& m, double& xc, double& yc) {
       if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0) {
-        xc = -m.dy / m.twist;
+        xc = 0.0 - m.dy / m.twist;  // 0.0 − : an exact zero prints as 0, not −0
         yc = m.dx / m.twist;
       } else {
         xc = yc = nan;
@@ -347,9 +385,14 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
     if (virgin) {
       const double c_num = std::sqrt(stick_area / M_PI);
       const double c_ref = ref->stick_radius(state.M);
+      // In elements of side h, or in widths of the ring that holds the exact stick radius.
+      double unit = grid.h;
+      if (axisym)
+        for (int i = 0; i < grid.size(); ++i)
+          if (grid.r_inner[i] <= c_ref && c_ref <= grid.r_outer[i]) unit = grid.r_outer[i] - grid.r_inner[i];
       log << std::setprecision(6) << "    stick radius " << std::setw(12) << c_num / ref->a << " a     exact "
           << std::setw(12) << c_ref / ref->a << " a     difference " << std::showpos << std::setprecision(3)
-          << (c_num - c_ref) / grid.h << std::noshowpos << " elements\n";
+          << (c_num - c_ref) / unit << std::noshowpos << (axisym ? " ring widths\n" : " elements\n");
     }
   }
   log << "  wrote " << h5 << " and " << csv << "\n";

@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
   std::string study_config, grids = "8,12,16,24,32,48,64,96", solvers = "cone";
   torslip::StudyOptions sopt;
   study->add_option("CONFIG", study_config, "scene file (YAML) with a closed-form reference")->required();
-  study->add_option("--grids", grids, "elements across, comma-separated")->capture_default_str();
-  study->add_option("--solvers", solvers, "solvers, comma-separated (cone, paper-lp, paper-nlp)")->capture_default_str();
+  study->add_option("--grids", grids, "elements across (axisym: rings across the radius), comma-separated")->capture_default_str();
+  study->add_option("--solvers", solvers, "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")->capture_default_str();
   study->add_option("--repeat", sopt.repeat, "runs per row; the median wall time is kept")->capture_default_str();
   study->add_option("-o,--output", sopt.csv, "CSV table (default outputs/<scene>_study.csv)");
   study->add_flag("--richardson", sopt.richardson, "add the Richardson-extrapolated final twist error");
@@ -47,9 +47,11 @@ int main(int argc, char** argv) {
 
   auto* bench = app.add_subcommand("bench", "time and memory of the influence operators and of a load step");
   std::string bench_out;
-  int step_max = 20000;
+  int step_max = 1000000;
+  bool no_cycle = false;
   bench->add_option("-o,--output", bench_out, "Markdown report (default: standard output)");
   bench->add_option("--step-max", step_max, "largest grid (elements) of the per-step rows")->capture_default_str();
+  bench->add_flag("--no-cycle", no_cycle, "leave out the 100-step cycle on the 256-across grid");
 
   try {
     app.parse(argc, argv);
@@ -64,20 +66,8 @@ int main(int argc, char** argv) {
   try {
     if (bench->parsed()) {
       torslip::BenchOptions bo;
-      // One load step of the cone solver from the unloaded state to half the largest moment.
-      auto step = [](const torslip::ContactGrid& grid, const torslip::InfluenceOperator& A) {
-        const torslip::ContactProblem problem(grid, A);
-        torslip::SolverConfig cfg;
-        auto solver = torslip::make_cone_solver(problem, cfg);
-        torslip::ContactState next;
-        const auto t0 = std::chrono::steady_clock::now();
-        solver->solve(torslip::ContactState::unloaded(grid.size()),
-                      {torslip::Control::moment, 0.5 * problem.max_moment}, next);
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      };
-      // Dense: Cholesky of the reduced Newton matrix, O(N³) per iteration, so only small grids.
-      bo.extra.push_back({"cone solver, one load step 0 -> 0.5 M_max (s)", step, 2100, true, false, 1});
-      bo.extra.push_back({"cone solver, one load step 0 -> 0.5 M_max (s)", step, step_max, false, true, 1});
+      std::erase_if(bo.step_sizes, [&](int n) { return n > step_max; });
+      if (no_cycle) bo.cycle_n = 0;
       if (bench_out.empty()) return torslip::run_bench(bo, std::cout);
       std::ofstream f(bench_out);
       if (!f) {

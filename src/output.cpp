@@ -339,6 +339,10 @@ Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns,
     write_vector(g, "ix", H5T_STD_I32LE, H5T_NATIVE_INT, grid.ix.data(), n, "", path);
     write_vector(g, "iy", H5T_STD_I32LE, H5T_NATIVE_INT, grid.iy.data(), n, "", path);
   }
+  if (grid.r_inner.size() == grid.x.size() && grid.r_outer.size() == grid.x.size()) {
+    write_vector(g, "r_inner", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.r_inner.data(), n, "m", path);
+    write_vector(g, "r_outer", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.r_outer.data(), n, "m", path);
+  }
   write_scalar_attribute(g, "h", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.h, path);
   write_scalar_attribute(g, "x0", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.x0, path);
   write_scalar_attribute(g, "y0", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.y0, path);

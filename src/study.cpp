@@ -34,7 +34,9 @@ Method method_of(const std::string& name, const SceneConfig& scene) {
   if (name == "auto") return Method::automatic;
   if (name == "paper-lp") return Method::paper_lp;
   if (name == "paper-nlp") return Method::paper_nlp;
-  throw InputError({scene.path, 0, 0}, "--solvers", "unknown solver '" + name + "' (cone, auto, paper-lp, paper-nlp)");
+  if (name == "axisym") return Method::axisym;
+  throw InputError({scene.path, 0, 0}, "--solvers",
+                   "unknown solver '" + name + "' (cone, auto, paper-lp, paper-nlp, axisym)");
 }
 
 // Dissipation over the last full cycle ±M* of the history, if it has one: (index of its start,
@@ -107,6 +109,15 @@ int run_study(const SceneConfig& base, const StudyOptions& opt, std::ostream& lo
       scene.grid.n = n;
       scene.grid.h = 0.0;
       scene.solver.method = method;
+      scene.solver.rings = 0;
+      if (method == Method::axisym) {
+        // The study records no field, and the rings have no operator to choose.
+        scene.output.traction = scene.output.state = false;
+        scene.solver.operator_kind = OperatorChoice::automatic;
+      }
+      // On the ring path the grid value is the number of rings across the radius.
+      const bool rings = resolved_method(scene) == Method::axisym;
+      if (rings) scene.solver.rings = n;
       Row row;
       row.solver = solver_name;
       row.grid_n = n;
@@ -212,7 +223,7 @@ int run_study(const SceneConfig& base, const StudyOptions& opt, std::ostream& lo
       mine.push_back(rows.size());
       rows.push_back(row);
       log << "  " << std::left << std::setw(9) << solver_name << std::right << " n = " << std::setw(3) << n
-          << std::setw(7) << row.elements << " elements  " << std::setprecision(3) << std::setw(8)
+          << std::setw(7) << row.elements << (rings ? " rings     " : " elements  ") << std::setprecision(3) << std::setw(8)
           << row.wall_time << " s  twist error " << std::setw(10) << cell(row.twist_error_final)
           << " (max " << cell(row.twist_error_max) << ")  stick radius " << cell(row.stick_radius_error)
           << " a\n";

@@ -144,20 +144,25 @@ TEST(Cli, BadScenesExitOneNamingFileLineColumnAndKey) {
 }
 
 TEST(Cli, GrossSlipUnderMomentControlExitsThreeAndKeepsEveryFinishedStep) {
-  // M_max is about 0.524 N*m on this grid: the ramp passes it at its ninth step.
-  const fs::path d = temp_dir("gross");
-  const std::string h5 = (d / "g.h5").string(), csv = (d / "g.csv").string();
-  const std::string scene = write(d / "g.yaml", std::string(kSpheres) +
-                                  "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.6, steps: 10}\n");
-  const Result r = run("run " + scene + " -o " + h5 + " --csv " + csv);
-  EXPECT_EQ(r.status, 3) << r.output;
-  EXPECT_NE(r.output.find("largest moment"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("moment reached"), std::string::npos) << r.output;
-  EXPECT_EQ(series_length(h5, "/series/M"), 8);
-  std::ifstream in(csv);
-  int lines = 0;
-  for (std::string line; std::getline(in, line);) ++lines;
-  EXPECT_EQ(lines, 1 + 8);
+  // M_max is about 0.524 N*m on this grid (0.523 N*m in rings): the ramp passes it at its ninth
+  // step. Both paths share the driver's check.
+  for (const char* method : {"cone", "axisym"}) {
+    SCOPED_TRACE(method);
+    const fs::path d = temp_dir(std::string("gross_") + method);
+    const std::string h5 = (d / "g.h5").string(), csv = (d / "g.csv").string();
+    const std::string scene = write(d / "g.yaml", std::string(kSpheres) +
+                                    "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.6, steps: 10}\n"
+                                    "solver: {method: " + method + "}\n");
+    const Result r = run("run " + scene + " -o " + h5 + " --csv " + csv);
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("largest moment"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("moment reached"), std::string::npos) << r.output;
+    EXPECT_EQ(series_length(h5, "/series/M"), 8);
+    std::ifstream in(csv);
+    int lines = 0;
+    for (std::string line; std::getline(in, line);) ++lines;
+    EXPECT_EQ(lines, 1 + 8);
+  }
 }
 
 TEST(Cli, VersionAndHelp) {

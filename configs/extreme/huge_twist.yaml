@@ -14,3 +14,5 @@ history:
   segments:
     - table: {values: [1.0e-3, 1.0e100, 1.0e200]}
 output: {file: outputs/extreme/huge_twist.h5, csv: outputs/extreme/huge_twist.csv}
+# The 2D grid is what this scene tests: without the pin, method auto would solve the circle in rings.
+solver: {method: cone}

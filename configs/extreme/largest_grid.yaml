@@ -14,3 +14,5 @@ history:
   segments:
     - ramp: {to: 0.1, steps: 1}
 output: {file: outputs/extreme/largest_grid.h5, csv: outputs/extreme/largest_grid.csv}
+# The 2D grid is what this scene tests: without the pin, method auto would solve the circle in rings.
+solver: {method: cone}

@@ -15,3 +15,5 @@ history:
   segments:
     - table: {values: [0.01, 0.02]}
 output: {file: outputs/extreme/nonfinite_compliance.h5, csv: outputs/extreme/nonfinite_compliance.csv}
+# The 2D grid is what this scene tests: without the pin, method auto would solve the circle in rings.
+solver: {method: cone}

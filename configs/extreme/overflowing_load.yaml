@@ -13,3 +13,5 @@ history:
   segments:
     - table: {values: [1.0e-3]}
 output: {file: outputs/extreme/overflowing_load.h5, csv: outputs/extreme/overflowing_load.csv}
+# The 2D grid is what this scene tests: without the pin, method auto would solve the circle in rings.
+solver: {method: cone}

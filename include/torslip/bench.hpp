@@ -38,6 +38,15 @@ struct BenchOptions {
   // the clock's resolution.
   double min_batch_seconds = 0.02;
   std::vector<BenchRow> extra;  // the extension point, see BenchMeasure
+
+  // ---- whole load steps, each grid in a child process of its own (its peak memory) ----
+  // The seed paper's spheres loaded in one step from the unloaded state to 0.26 N·m, about half
+  // the largest moment: the hardest step of a ramp (every element starts in stick).
+  std::vector<int> step_sizes = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000, 500000, 1000000};
+  int step_dense_max = 2100;   // dense operator rows up to this many elements
+  std::vector<int> step_rings = {25, 50, 100, 200, 400, 800};  // the axisymmetric path
+  int cycle_n = 256;           // the cycle row: elements across the contact (0: no cycle row)
+  int cycle_steps = 100;       // steps of its one moment cycle
 };
 
 // Writes the report to `out`; returns 0 (a process exit code).

@@ -92,9 +92,17 @@ struct HistoryConfig {
   Mark mark;
 };
 
-enum class Method { automatic, cone, paper_lp, paper_nlp };
+enum class Method { automatic, cone, paper_lp, paper_nlp, axisym };
 // How the influence operator is held: auto picks by size (docs/PERFORMANCE.md).
 enum class OperatorChoice { automatic, dense, fft };
+
+// Rings across the radius on the axisymmetric path when `solver.rings` is left out: the twist of
+// configs/lubkin_axisym.yaml is then 0.0014 % from Lubkin's at 0.3 N·m and within 0.03 % of it at
+// every step of the ramp (Axisym.LubkinRampWithTheDefaultRings, docs/VALIDATION.md), and the
+// set-up and the 30 steps take about 0.02 s (docs/VALIDATION.md).
+inline constexpr int default_rings = 100;
+// Largest accepted solver.rings (the influence matrix is n² doubles: 134 MB at 4096).
+inline constexpr int max_rings = 4096;
 
 struct SolverConfig {
   Method method = Method::automatic;
@@ -102,7 +110,9 @@ struct SolverConfig {
   double tolerance = 1.0e-10;  // largest relative violation of the contact conditions accepted
   int max_iterations = 100;    // per (sub-)step
   int max_bisections = 10;     // a failing step is split at most this many times (2^10 sub-steps)
+  int rings = 0;               // rings across the radius on the axisymmetric path; 0: default_rings
   Mark mark;
+  Mark method_mark, operator_mark, rings_mark;  // where those keys' values are (line 0 when left out)
 };
 
 struct OutputConfig {
@@ -110,7 +120,7 @@ struct OutputConfig {
   std::string csv;   // may be empty (no CSV output)
   bool traction = false;  // /fields/traction
   bool state = false;     // /fields/state
-  Mark file_mark, csv_mark;  // where `file` and `csv` are written in the scene
+  Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };
 
 struct SceneConfig {
@@ -125,6 +135,18 @@ struct SceneConfig {
   SolverConfig solver;
   OutputConfig output;
 };
+
+// Why the contact cannot be solved in rings (empty when it can): it must be one circle with an
+// axisymmetric pressure, that is contact.hertz or a single circle region (uniform or Hertz pressure).
+std::string axisymmetric_contact_obstacle(const SceneConfig& scene);
+
+// The step solver the scene runs with: `auto` becomes `axisym` when the contact can be solved in
+// rings, no per-element field is asked for (output.fields: traction and state maps need the 2D
+// grid) and solver.operator is left at auto (an explicit operator asks for the 2D grid), and `cone`
+// otherwise. Throws InputError for a choice that cannot hold: `axisym` on a scene that is not
+// axisymmetric (key solver.method), with fields (output.fields) or an explicit operator
+// (solver.operator); `solver.rings` on a scene that runs on the 2D grid (solver.rings).
+Method resolved_method(const SceneConfig& scene);
 
 // Reads and validates a scene file. Throws InputError naming file:line:column and the key.
 SceneConfig load_scene(const std::string& path);

@@ -14,6 +14,8 @@
 
 namespace torslip {
 
+struct Rings;
+
 // Exit status of `torslip run` (INTERFACE.md).
 enum ExitStatus { exit_done = 0, exit_bad_input = 1, exit_solver_failed = 2, exit_gross_slip = 3,
                   exit_interrupted = 130 };
@@ -31,19 +33,30 @@ struct StepData {
   double wall_time = 0.0;    // s
 };
 
-// A scene made ready to run: grid, operator, problem, solver and the expanded history.
+// A scene made ready to run: grid, operator, problem, solver and the expanded history. On the
+// axisymmetric path (solver.method axisym, or auto on a scene that qualifies) the grid holds the
+// rings and there is no influence operator and no ContactProblem.
 class Simulation {
  public:
   explicit Simulation(const SceneConfig& scene);
   Simulation(const Simulation&) = delete;  // the problem refers to the grid and operator it holds
   Simulation& operator=(const Simulation&) = delete;
+  ~Simulation();
   const SceneConfig& scene() const { return scene_; }
   const ContactGrid& grid() const { return grid_; }
-  const ContactProblem& problem() const { return *problem_; }
+  // The 2D grid's problem; nullptr on the axisymmetric path.
+  const ContactProblem* problem() const { return problem_.get(); }
+  // The rings' problem; nullptr on the 2D grid.
+  const RingProblem* rings() const { return ring_problem_.get(); }
+  Method method() const { return method_; }  // as resolved: never Method::automatic
   const StepSolver& solver() const { return *solver_; }
   const std::vector<Target>& targets() const { return targets_; }
   double setup_time() const { return setup_time_; }
   const std::string& operator_name() const { return operator_name_; }
+  // Largest moment the discrete contact can carry (N·m) and the centre it spins about then (m):
+  // min_c Σ g_k |x_k − c| on the grid, Σ over the rings of bound_i m_i about the circle's centre.
+  double max_moment() const { return max_moment_; }
+  const Eigen::Vector2d& gross_slip_centre() const { return gross_slip_centre_; }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns the exit status
@@ -57,7 +70,12 @@ class Simulation {
   ContactGrid grid_;
   std::unique_ptr<InfluenceOperator> A_;
   std::unique_ptr<ContactProblem> problem_;
+  std::unique_ptr<Rings> rings_;
+  std::unique_ptr<RingProblem> ring_problem_;
   std::unique_ptr<StepSolver> solver_;
+  Method method_ = Method::cone;
+  double max_moment_ = 0.0;
+  Eigen::Vector2d gross_slip_centre_ = Eigen::Vector2d::Zero();
   std::vector<Target> targets_;
   ContactState state_;
   double setup_time_ = 0.0;

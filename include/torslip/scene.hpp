@@ -34,6 +34,9 @@ struct ContactGrid {
   Eigen::VectorXd pressure;     // P / area, Pa
   Eigen::VectorXd friction;     // Coulomb coefficient f_k
   Eigen::VectorXi region;       // index into the regions
+  // Rings of the axisymmetric path only (include/torslip/axisym.hpp), else empty: inner and
+  // outer radius of each ring about the circle's centre (x0, y0), m.
+  Eigen::VectorXd r_inner, r_outer;
   int size() const { return static_cast<int>(x.size()); }
   // Region totals, by region index:
   std::vector<double> region_area, region_load;
