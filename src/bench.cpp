@@ -402,6 +402,52 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
         << " on.\n";
   }
 
+  // Threads: FFTW's threaded transforms against one thread, on the lattices where they could pay.
+  if (!o.thread_sizes.empty()) {
+    out << "\n### Threads\n\nOne FFT apply (wall time, median of " << o.repeats
+        << " batches) with FFTW's transforms on one thread and on every hardware thread ("
+        << std::thread::hardware_concurrency() << "), set as TORSLIP_THREADS does:\n\n"
+        << "| N | FFT lattice | 1 thread (ms) | " << std::thread::hardware_concurrency()
+        << " threads (ms) | speed-up |\n|---:|---:|---:|---:|---:|\n";
+    const char* before = std::getenv("TORSLIP_THREADS");
+    const std::string saved = before ? before : "";
+    for (int target : o.thread_sizes) {
+      const ContactGrid g = bench_circle_grid(target);
+      double t[2] = {0.0, 0.0};
+      int mx = 0, my = 0;
+      for (int k = 0; k < 2; ++k) {
+        setenv("TORSLIP_THREADS", k == 0 ? "1" : std::to_string(std::thread::hardware_concurrency()).c_str(), 1);
+        const FftInfluence F(g, c);
+        mx = F.fft_nx(), my = F.fft_ny();
+        std::mt19937 rng(1);
+        std::normal_distribution<double> normal;
+        Eigen::VectorXd q(F.size()), u(F.size());
+        for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = normal(rng);
+        F.apply(q, u);
+        std::vector<double> runs;
+        for (int r = 0; r < std::max(1, o.repeats); ++r) {
+          const auto w0 = std::chrono::steady_clock::now();
+          int calls = 0;
+          double dt = 0.0;
+          do {
+            F.apply(q, u);
+            ++calls;
+            dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+          } while (dt < o.min_batch_seconds);
+          runs.push_back(dt / calls);
+        }
+        t[k] = median(runs);
+      }
+      out << "| " << g.size() << " | " << mx << " x " << my << " | " << sig3(1e3 * t[0]) << " | "
+          << sig3(1e3 * t[1]) << " | " << fixed(t[0] / t[1], 2) << " |\n";
+      out.flush();
+    }
+    if (before)
+      setenv("TORSLIP_THREADS", saved.c_str(), 1);
+    else
+      unsetenv("TORSLIP_THREADS");
+  }
+
   // Recording: what one step's append to the output files costs, flush included (the files are
   // flushed after every step so that a stopped run keeps every finished step).
   {

@@ -271,6 +271,23 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
                             "circumferential (the y component)"
                           : "square elements of side h on one lattice: /grid/x, /grid/y are their centres"}};
   if (axisym) attrs.push_back({"rings", std::to_string(grid.size())});
+  // What this run leaves out because its scene does not need it (the log says it too).
+  std::vector<std::string> left_out;
+  if (axisym)
+    left_out.push_back(std::string(scene.solver.method == Method::automatic ? "auto chose rings: " : "") +
+                       "the 2D grid and its influence operator (one circle with an axisymmetric pressure, "
+                       "solved as a one-dimensional problem in rings)");
+  else if (sim.problem() && sim.solver().name() != "paper-nlp" && !sim.problem()->symmetry.left_out().empty())
+    left_out.push_back(sim.problem()->symmetry.left_out());
+  if (!scene.output.traction && !scene.output.state)
+    left_out.push_back("the per-element fields (output.fields asks for none): neither computed nor stored");
+  else if (!scene.output.traction)
+    left_out.push_back("the traction field (not in output.fields)");
+  else if (!scene.output.state)
+    left_out.push_back("the state field (not in output.fields)");
+  std::string left_out_text;
+  for (const std::string& l : left_out) left_out_text += (left_out_text.empty() ? "" : "; ") + l;
+  attrs.push_back({"left_out", left_out_text.empty() ? "nothing" : left_out_text});
   // An output path from the scene that cannot be written is bad input at its key.
   auto open_output = [&](auto make, bool from_scene, const Mark& mark, const char* key) {
     try {
@@ -300,6 +317,7 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
           << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
           << std::setprecision(3) << sim.setup_time() << " s\n";
     log << "  largest moment the contact can carry: " << std::setprecision(6) << sim.max_moment() << " N*m\n";
+    for (const std::string& l : left_out) log << "  left out: " << l << "\n";
   }
 
   const double total_area = grid.area.sum();

@@ -4,7 +4,10 @@
 
 #include <string>
 
+#include <sstream>
+
 #include "torslip/config.hpp"
+#include "torslip/driver.hpp"
 #include "torslip/elastic.hpp"
 #include "torslip/paper.hpp"
 #include "torslip/scene.hpp"
@@ -130,4 +133,23 @@ TEST(Symmetry, PaperLpSearchesAlongTheMirrorLine) {
     centres_plain += dc.centre_iterations;
   }
   EXPECT_LT(centres_sym, centres_plain);
+}
+
+// The run says what it left out, in its log (and the same text in the file's `left_out`).
+TEST(Symmetry, RunLogSaysWhatWasLeftOut) {
+  auto log_of = [](const std::string& regions) {
+    const std::string dir = ::testing::TempDir();
+    SceneConfig sc = parse_scene(scene_with(regions), "sym.yaml");
+    RunOptions opt;
+    opt.hdf5_path = dir + "/sym_left_out.h5";
+    opt.csv_path = dir + "/sym_left_out.csv";
+    std::ostringstream log, err;
+    EXPECT_EQ(run_scene(sc, opt, log, err), 0) << err.str();
+    return log.str();
+  };
+  const std::string squares = log_of(two_squares);
+  EXPECT_NE(squares.find("left out: mirror-symmetric about the line y = centroid y"), std::string::npos) << squares;
+  const std::string none = log_of(two_squares +
+      "    - {shape: circle, center: [0.0, 0.02], radius: 0.003, pressure: {uniform: 50.0e6}}\n");
+  EXPECT_EQ(none.find("symmetric"), std::string::npos) << none;
 }
