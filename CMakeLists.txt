@@ -25,7 +25,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-# FFTW's threaded transforms (same Debian package as libfftw3), used on request (TORSLIP_THREADS).
+# FFTW's threaded transforms (same Debian package as libfftw3): large lattices use every core.
 find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
 find_package(Threads REQUIRED)
 

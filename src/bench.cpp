@@ -312,6 +312,11 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
   const bool have_load = getloadavg(load, 1) == 1;
   // First, while this process is small: the children start from a copy of it.
   if (!o.step_sizes.empty() || !o.step_rings.empty() || o.cycle_n > 0) step_section(o, out);
+  // The operator tables time one thread's CPU: the FFT transforms stay on that thread (the
+  // "Threads" table times both, by the wall clock).
+  const char* threads_env = std::getenv("TORSLIP_THREADS");
+  const std::string threads_saved = threads_env ? threads_env : "";
+  setenv("TORSLIP_THREADS", "1", 1);
 
   out << "## Influence operator\n\n";
   out << "Circular contact, steel on steel (E = 207 GPa, nu = 0.3), square elements; N is the\n"
@@ -321,7 +326,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
       << " batches; build is the operator's construction (FFT: FFTW_MEASURE planning\n"
          "included). Memory is the operator's own buffers, computed from their sizes (dense: the\n"
          "2N x 2N matrix, 32 N^2 bytes; FFT: kernel spectra, transform buffers, element indices),\n"
-         "not measured from the process. Dense rows up to N = "
+         "not measured from the process. FFT transforms on one thread (TORSLIP_THREADS=1; the\n"
+         "Threads table below times both). Dense rows up to N = "
       << o.dense_max << ".\nMachine: " << std::thread::hardware_concurrency()
       << " hardware threads";
   if (have_load) out << ", load average " << fixed(load[0], 1) << " at the start";
@@ -409,8 +415,6 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
         << std::thread::hardware_concurrency() << "), set as TORSLIP_THREADS does:\n\n"
         << "| N | FFT lattice | 1 thread (ms) | " << std::thread::hardware_concurrency()
         << " threads (ms) | speed-up |\n|---:|---:|---:|---:|---:|\n";
-    const char* before = std::getenv("TORSLIP_THREADS");
-    const std::string saved = before ? before : "";
     for (int target : o.thread_sizes) {
       const ContactGrid g = bench_circle_grid(target);
       double t[2] = {0.0, 0.0};
@@ -442,10 +446,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
           << sig3(1e3 * t[1]) << " | " << fixed(t[0] / t[1], 2) << " |\n";
       out.flush();
     }
-    if (before)
-      setenv("TORSLIP_THREADS", saved.c_str(), 1);
-    else
-      unsetenv("TORSLIP_THREADS");
+    setenv("TORSLIP_THREADS", "1", 1);
   }
 
   // Recording: what one step's append to the output files costs, flush included (the files are
@@ -476,6 +477,10 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     }
   }
 
+  if (threads_env)
+    setenv("TORSLIP_THREADS", threads_saved.c_str(), 1);
+  else
+    unsetenv("TORSLIP_THREADS");
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out << "\nBench wall time " << fixed(wall, 0) << " s; peak resident memory of the process "

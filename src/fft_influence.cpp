@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -38,14 +39,16 @@ std::mutex& planner_mutex() {
 // case (a very short run) loses at most a few seconds once.
 constexpr unsigned kPlannerFlags = FFTW_MEASURE;
 
-// Threads for the transforms of an mx × my lattice: one, unless the environment variable
-// TORSLIP_THREADS asks for more, and then only from fft_thread_min_cells cells on (smaller
-// transforms lose more to the threads' synchronisation than they gain). On the 2-core machine
-// of docs/PERFORMANCE.md two threads gain 0–7 % on lattices of 720² to 2268² (the transforms are
-// limited by memory bandwidth, not arithmetic), so the default stays at one.
+// Threads for the transforms of an mx × my lattice: every hardware thread from
+// fft_thread_min_cells cells on, one below (small transforms lose more to the threads'
+// synchronisation than they gain). The environment variable TORSLIP_THREADS sets the count for
+// the large lattices (1: every transform on one thread). On the 2-core machine of
+// docs/PERFORMANCE.md ("Threads") two threads apply the operator 1.4 times faster on a 1024²
+// lattice and 1.9 times on 2268², measured with the machine otherwise idle (with another process
+// busy on the second core they gain nothing).
 int transform_threads(int mx, int my) {
-  const char* env = std::getenv("TORSLIP_THREADS");
-  const int n = env ? std::max(1, std::atoi(env)) : 1;
+  int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (const char* env = std::getenv("TORSLIP_THREADS")) n = std::max(1, std::atoi(env));
   return static_cast<long long>(mx) * my >= fft_thread_min_cells ? n : 1;
 }
 

@@ -39,7 +39,7 @@ struct BenchOptions {
   double min_batch_seconds = 0.02;
   std::vector<BenchRow> extra;  // the extension point, see BenchMeasure
   // FFT applies on one thread against every hardware thread (lattices from fft_thread_min_cells).
-  std::vector<int> thread_sizes = {200000, 500000, 1000000};
+  std::vector<int> thread_sizes = {100000, 200000, 500000, 1000000};
 
   // ---- whole load steps, each grid in a child process of its own (its peak memory) ----
   // The seed paper's spheres loaded in one step from the unloaded state to 0.26 N·m, about half

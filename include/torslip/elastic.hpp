@@ -96,9 +96,9 @@ class FftInfluence final : public InfluenceOperator {
   mutable std::unique_ptr<FftWorkspace> work_;  // written by apply()
 };
 
-// With TORSLIP_THREADS=n in the environment, transform lattices of at least this many cells run
-// FFTW's threaded transforms on n threads; smaller ones, and every lattice by default, use one
-// ("Threads" table of `torslip bench`, docs/PERFORMANCE.md).
+// Transform lattices of at least this many cells run FFTW's threaded transforms on every hardware
+// thread (TORSLIP_THREADS=n in the environment: n threads); smaller ones use one ("Threads" table
+// of `torslip bench`, docs/PERFORMANCE.md).
 inline constexpr long long fft_thread_min_cells = 512LL * 512;
 
 // Which operator make_influence builds. automatic: dense below dense_fft_crossover elements
