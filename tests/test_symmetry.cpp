@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include <cstdio>
 #include <sstream>
 
 #include "torslip/config.hpp"
@@ -133,6 +134,9 @@ TEST(Symmetry, PaperLpSearchesAlongTheMirrorLine) {
     centres_plain += dc.centre_iterations;
   }
   EXPECT_LT(centres_sym, centres_plain);
+  // Quoted in docs/THEORY.md ("Symmetry"): build/test_symmetry --gtest_filter=*MirrorLine*
+  std::printf("fixed-centre programs for the three moments: %d along the mirror line, %d searching in 2D\n",
+              centres_sym, centres_plain);
 }
 
 // The run says what it left out, in its log (and the same text in the file's `left_out`).
