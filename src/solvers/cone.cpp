@@ -190,7 +190,11 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
   Eigen::VectorXd d = -g;
   int it = 0;
   const int max_it = std::max(200, 4 * m);
-  for (; it < max_it && rg > tolerance * tolerance * ref; ++it) {
+  // Rounding puts a floor under the reachable rᵀg (higher on large grids): stop when it has not
+  // halved in the last 100 iterations, and let the Newton iteration judge the step.
+  double best = rg;
+  int best_it = 0;
+  for (; it < max_it && rg > tolerance * tolerance * ref && it - best_it < 100; ++it) {
     applyK(d, q);
     const double alpha = rg / d.dot(q);
     y += alpha * d;
@@ -199,6 +203,7 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     const double rg_new = r.dot(g);
     d = -g + (rg_new / rg) * d;
     rg = rg_new;
+    if (rg < 0.5 * best) best = rg, best_it = it;
   }
   // Rounding in g leaves y slightly off the constraints; put it back (the equilibrium residual
   // is part of the convergence test, to 1e-10 of Σ g).
