@@ -277,7 +277,7 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
     left_out.push_back(std::string(scene.solver.method == Method::automatic ? "auto chose rings: " : "") +
                        "the 2D grid and its influence operator (one circle with an axisymmetric pressure, "
                        "solved as a one-dimensional problem in rings)");
-  else if (sim.problem() && sim.solver().name() != "paper-nlp" && !sim.problem()->symmetry.left_out().empty())
+  else if (sim.problem() && sim.solver().name() == "paper-lp" && !sim.problem()->symmetry.left_out().empty())
     left_out.push_back(sim.problem()->symmetry.left_out());
   if (!scene.output.traction && !scene.output.state)
     left_out.push_back("the per-element fields (output.fields asks for none): neither computed nor stored");

@@ -79,32 +79,24 @@ TEST(Symmetry, FoundOnTheLattice) {
   EXPECT_TRUE(none->problem->symmetry.left_out().empty());
 }
 
-// The cone solver with the symmetry's rigid motions left out reaches the solution it reaches
-// searching all three, to the tolerance, under moment and twist control.
-TEST(Symmetry, ConeSolverGivesTheSameStepWithoutTheFixedTranslations) {
+// The cone solver's rigid motion on a symmetric contact: the translation the symmetry fixes comes
+// out zero at the centroid, so the centre of rotation lies on the mirror line, under moment and
+// twist control.
+TEST(Symmetry, ConeSolverCentreLiesOnTheMirrorLine) {
   for (const std::string& regions :
        {two_squares, std::string("    - {shape: circle, center: [0.0, 0.0], radius: 0.004, pressure: {hertz: {p0: 1.0e9}}}\n")}) {
     auto b = build(scene_with(regions));
     const ContactProblem& sym = *b->problem;
-    ASSERT_FALSE(sym.symmetry.left_out().empty());
-    ContactProblem plain = sym;
-    plain.symmetry = ContactSymmetry{};
-    SolverConfig cfg;
-    auto s_sym = make_cone_solver(sym, cfg), s_plain = make_cone_solver(plain, cfg);
+    ASSERT_TRUE(sym.symmetry.fixes_dx());
+    auto solver = make_cone_solver(sym, SolverConfig{});
     for (const StepTarget target : {StepTarget{Control::moment, 0.6 * sym.max_moment},
                                     StepTarget{Control::twist, 2e-3}}) {
-      ContactState a, c;
-      const StepReport ra = s_sym->solve(ContactState::unloaded(sym.size()), target, a);
-      const StepReport rc = s_plain->solve(ContactState::unloaded(sym.size()), target, c);
+      ContactState a;
+      const StepReport ra = solver->solve(ContactState::unloaded(sym.size()), target, a);
       ASSERT_TRUE(ra.converged) << ra.why;
-      ASSERT_TRUE(rc.converged) << rc.why;
-      // Both meet the 1e-10 tolerance of one problem with a unique solution.
-      EXPECT_LT((a.F - c.F).lpNorm<Eigen::Infinity>(), 1e-8 * sym.g.maxCoeff());
-      EXPECT_NEAR(a.motion.twist, c.motion.twist, 1e-8 * std::abs(c.motion.twist));
-      EXPECT_NEAR(a.M, c.M, 1e-8 * std::abs(c.M));
-      // The fixed translation is zero at the centroid: the centre lies on the mirror line.
-      const double y_centre = a.motion.dx / a.motion.twist;
-      EXPECT_NEAR(y_centre, sym.centroid.y(), 1e-9 * sym.radius);
+      // Centre y = dx/θ about the origin; the force balance holds to 1e-10 Σ g, so the centre
+      // is on the line to far better than 1e-9 of the radius.
+      EXPECT_NEAR(a.motion.dx / a.motion.twist, sym.centroid.y(), 1e-9 * sym.radius);
     }
   }
 }
@@ -139,11 +131,13 @@ TEST(Symmetry, PaperLpSearchesAlongTheMirrorLine) {
               centres_sym, centres_plain);
 }
 
-// The run says what it left out, in its log (and the same text in the file's `left_out`).
+// paper-lp's run says what it left out, in its log (and the same text in the file's `left_out`).
 TEST(Symmetry, RunLogSaysWhatWasLeftOut) {
   auto log_of = [](const std::string& regions) {
     const std::string dir = ::testing::TempDir();
-    SceneConfig sc = parse_scene(scene_with(regions), "sym.yaml");
+    std::string yaml = scene_with(regions);
+    yaml.replace(yaml.find("method: cone"), 12, "method: paper-lp");  // its centre search uses it
+    SceneConfig sc = parse_scene(yaml, "sym.yaml");
     RunOptions opt;
     opt.hdf5_path = dir + "/sym_left_out.h5";
     opt.csv_path = dir + "/sym_left_out.csv";

@@ -222,12 +222,12 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   if (twist_control) w[2] = L_ * (target.value - prev.motion.twist);
   const Eigen::Vector3d target_res(0.0, 0.0, twist_control ? 0.0 : target.value / L_);
   // The rigid-motion components in the Newton system: the translation at the centroid, and the
-  // rotation under moment control. The translations a symmetry of the contact fixes stay in it as
-  // equilibrium equations (they hold by symmetry, and as constraints they keep the operator's
-  // smoothest modes out of the CG), but are not searched for: their multipliers are set to zero.
+  // rotation under moment control. They are the multipliers of the equilibrium equations, found
+  // in the same linear solve as the forces, so a symmetry of the contact has nothing to spare
+  // here (docs/THEORY.md, "Symmetry"): the equations also keep the operator's smoothest modes out
+  // of the CG, and the multipliers come out zero where the symmetry says so.
   std::vector<int> free_w = {0, 1};
   if (!twist_control) free_w.push_back(2);
-  const bool fixed_w[2] = {p_.symmetry.fixes_dx(), p_.symmetry.fixes_dy()};
   const int nw = static_cast<int>(free_w.size());
 
   Eigen::VectorXd u(2 * n_), s(2 * n_), d0(2 * n_), Ad0(2 * n_);
@@ -324,8 +324,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       }
     }
     Eigen::Vector3d dw3 = Eigen::Vector3d::Zero();
-    for (int c = 0; c < nw; ++c)
-      if (free_w[c] == 2 || !fixed_w[free_w[c]]) dw3[free_w[c]] = dw[c];
+    for (int c = 0; c < nw; ++c) dw3[free_w[c]] = dw[c];
 
     // Backtracking on the natural-map merit; a semismooth Newton step is accepted when it
     // decreases it (or after the last halving, since the merit is not smooth).
