@@ -43,9 +43,9 @@ constexpr unsigned kPlannerFlags = FFTW_MEASURE;
 // fft_thread_min_cells cells on, one below (small transforms lose more to the threads'
 // synchronisation than they gain). The environment variable TORSLIP_THREADS sets the count for
 // the large lattices (1: every transform on one thread). On the 2-core machine of
-// docs/PERFORMANCE.md ("Threads") two threads apply the operator 1.4 times faster on a 1024²
-// lattice and 1.9 times on 2268², measured with the machine otherwise idle (with another process
-// busy on the second core they gain nothing).
+// docs/PERFORMANCE.md ("Threads") two threads apply the operator 1.6 times faster on a 1024²
+// lattice and 1.9 times on 2268², measured with the machine otherwise idle (another process busy
+// on the second core takes the gain away).
 int transform_threads(int mx, int my) {
   int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (const char* env = std::getenv("TORSLIP_THREADS")) n = std::max(1, std::atoi(env));
