@@ -28,6 +28,8 @@
 using namespace torslip;
 using torslip::testing::Spheres;
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -582,32 +584,14 @@ TEST(AxisymChoice, StudyTakesAxisymAsASolver) {
 
 namespace {
 
-struct Cli {
-  int status = -1;
-  std::string output;
-};
+using Cli = torslip::testing::CommandResult;
+using torslip::testing::write_file;
 
 Cli cli(const std::string& args) {
-  Cli r;
-  FILE* p = popen((std::string(TORSLIP_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return torslip::testing::capture(std::string(TORSLIP_BINARY) + " " + args + " 2>&1");
 }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("torslip_axisym_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string write(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-  return p.string();
-}
+fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("axisym", name); }
 
 std::string header(const std::string& csv) {
   std::ifstream in(csv);
@@ -646,13 +630,13 @@ bool exists(const std::string& file, const char* path) {
 TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
   const fs::path d = temp_dir("files");
   const std::string history = "  control: moment\n  segments:\n    - ramp: {to: 0.3, steps: 5}\n";
-  const Cli rings = cli("run " + write(d / "r.yaml", spheres(history, 0, "auto") + "output: {fields: []}\n") + " -o " +
+  const Cli rings = cli("run " + write_file(d / "r.yaml", spheres(history, 0, "auto") + "output: {fields: []}\n") + " -o " +
                         (d / "r.h5").string() + " --csv " + (d / "r.csv").string());
   ASSERT_EQ(rings.status, 0) << rings.output;
   EXPECT_NE(rings.output.find("axisymmetric path: 100 rings across the radius"), std::string::npos) << rings.output;
   EXPECT_NE(rings.output.find("grid key is not used"), std::string::npos) << rings.output;
   EXPECT_NE(rings.output.find("ring widths"), std::string::npos) << rings.output;
-  const Cli grid = cli("run " + write(d / "g.yaml", spheres(history, 0, "cone")) + " -o " + (d / "g.h5").string() +
+  const Cli grid = cli("run " + write_file(d / "g.yaml", spheres(history, 0, "cone")) + " -o " + (d / "g.h5").string() +
                        " --csv " + (d / "g.csv").string() + " --quiet");
   ASSERT_EQ(grid.status, 0) << grid.output;
   EXPECT_EQ(header((d / "r.csv").string()), header((d / "g.csv").string()));
@@ -694,7 +678,7 @@ TEST(AxisymCli, BadInputNamesTheKey) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const std::string path = write(d / (std::string(c.name) + ".yaml"), c.text);
+    const std::string path = write_file(d / (std::string(c.name) + ".yaml"), c.text);
     const Cli r = cli("run " + path + " -o " + (d / "out.h5").string() + " --csv " + (d / "out.csv").string());
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find(path + c.where), std::string::npos) << "expected " << c.where << " in: " << r.output;
@@ -710,7 +694,7 @@ TEST(AxisymCli, BadInputNamesTheKey) {
 // printing a non-finite number.
 TEST(AxisymCli, ExitStatuses) {
   const fs::path d = temp_dir("exit");
-  const Cli gross = cli("run " + write(d / "g.yaml", spheres(moment_ramp(0.6, 10))) + " -o " + (d / "g.h5").string() +
+  const Cli gross = cli("run " + write_file(d / "g.yaml", spheres(moment_ramp(0.6, 10))) + " -o " + (d / "g.h5").string() +
                         " --csv " + (d / "g.csv").string());
   EXPECT_EQ(gross.status, 3) << gross.output;
   std::ifstream in(d / "g.csv");
@@ -719,7 +703,7 @@ TEST(AxisymCli, ExitStatuses) {
   EXPECT_EQ(lines, 1 + 8);
   std::string tiny = spheres(moment_ramp(0.1, 2));
   tiny = replace_all(tiny, "E: 207.0e9", "E: 1.0e-308");
-  const Cli nonfinite = cli("run " + write(d / "n.yaml", tiny) + " -o " + (d / "n.h5").string() + " --csv " +
+  const Cli nonfinite = cli("run " + write_file(d / "n.yaml", tiny) + " -o " + (d / "n.h5").string() + " --csv " +
                             (d / "n.csv").string());
   EXPECT_EQ(nonfinite.status, 2) << nonfinite.output;
   for (const char* w : {"nan", "inf "}) EXPECT_EQ(nonfinite.output.find(w), std::string::npos) << nonfinite.output;

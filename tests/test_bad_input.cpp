@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -30,27 +32,16 @@ Result shell(const std::string& cmd, long limit_kb = 0, int timeout_s = 0) {
   if (timeout_s > 0) c = "timeout " + std::to_string(timeout_s) + " " + c;
   if (limit_kb > 0) c = "ulimit -v " + std::to_string(limit_kb) + "; " + c;
   const auto t0 = std::chrono::steady_clock::now();
+  const torslip::testing::CommandResult c_r = torslip::testing::capture("bash -c '" + c + " 2>&1'");
   Result r;
-  FILE* p = popen(("bash -c '" + c + " 2>&1'").c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.status = c_r.status;
+  r.output = c_r.output;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("torslip_bad_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
-}
+fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("bad", name); }
+using torslip::testing::write_file;
 
 Result run_scene(const fs::path& dir, const std::string& scene, long limit_kb = 0, int timeout_s = 60) {
   return shell(std::string(TORSLIP_BINARY) + " run " + scene + " -o " + (dir / "out.h5").string() + " --csv " +
@@ -81,7 +72,7 @@ struct Case {
 
 void expect_refused(const Case& c, const fs::path& dir) {
   SCOPED_TRACE(c.name);
-  const std::string path = write(dir / (std::string(c.name) + ".yaml"), c.text);
+  const std::string path = write_file(dir / (std::string(c.name) + ".yaml"), c.text);
   const Result r = run_scene(dir, path);
   EXPECT_EQ(r.status, 1) << r.output;
   const std::string where =
@@ -98,7 +89,7 @@ void expect_refused(const Case& c, const fs::path& dir) {
 
 TEST(BadInput, ValidSceneRuns) {
   const fs::path d = temp_dir("valid");
-  const Result r = run_scene(d, write(d / "ok.yaml", kValid));
+  const Result r = run_scene(d, write_file(d / "ok.yaml", kValid));
   EXPECT_EQ(r.status, 0) << r.output;
 }
 
@@ -121,7 +112,7 @@ TEST(BadInput, LeadingCommaDoesNotHang) {
   // yaml-cpp 0.7's LoadAll never returns on this input; parse_scene reads the first document
   // with Load and looks for a second with at most two parser calls.
   const fs::path d = temp_dir("comma");
-  const std::string path = write(d / "comma.yaml", ",\n" + kValid);
+  const std::string path = write_file(d / "comma.yaml", ",\n" + kValid);
   const Result r = run_scene(d, path, 2L * 1024 * 1024, 10);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find(path + ":1:"), std::string::npos) << r.output;
@@ -205,7 +196,7 @@ TEST(BadInput, OverlappingRegionsAndEmptyContact) {
 // operator's side of this, the finest grid of the scene format, is in test_extreme.cpp.)
 TEST(BadInput, DenseGridTooLargeForMemory) {
   const fs::path d = temp_dir("memory");
-  const std::string path = write(d / "memory.yaml", "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\n"
+  const std::string path = write_file(d / "memory.yaml", "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\n"
                                                     "contact:\n  regions:\n"
                                                     "    - {shape: rectangle, size: [1.0, 1.0], pressure: {uniform: 1.0e6}}\n"
                                                     "grid: {h: 5.0e-3}\n" + kHistory + "solver: {operator: dense}\n");
@@ -221,8 +212,8 @@ TEST(BadInput, DenseGridTooLargeForMemory) {
 // History files: a bad line is reported at FILE:LINE:COLUMN of the history file itself.
 TEST(BadInput, HistoryFileWithABadLine) {
   const fs::path d = temp_dir("history");
-  write(d / "plain.txt", "# moments, N*m\n0.1\n0.2\n\n0.3x\n");
-  write(d / "table.csv", "time,value\n0.0,0.1\n0.5, 0.2\n1.0,abc\n");
+  write_file(d / "plain.txt", "# moments, N*m\n0.1\n0.2\n\n0.3x\n");
+  write_file(d / "table.csv", "time,value\n0.0,0.1\n0.5, 0.2\n1.0,abc\n");
   const std::string head = kBodies + kHertz + "grid: {n: 8}\nhistory:\n  control: moment\n  segments:\n";
   struct H {
     const char* name;
@@ -233,7 +224,7 @@ TEST(BadInput, HistoryFileWithABadLine) {
   };
   for (const H& h : cases) {
     SCOPED_TRACE(h.name);
-    const std::string scene = write(d / (std::string(h.name) + ".yaml"), head + "    - file: {path: " + h.file + "}\n");
+    const std::string scene = write_file(d / (std::string(h.name) + ".yaml"), head + "    - file: {path: " + h.file + "}\n");
     const Result r = run_scene(d, scene);
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find(h.where), std::string::npos) << r.output;
@@ -241,7 +232,7 @@ TEST(BadInput, HistoryFileWithABadLine) {
     EXPECT_NE(r.output.find(h.says), std::string::npos) << r.output;
     std::printf("[bad input] history %-12s exit %d: %s", h.name, r.status, r.output.c_str());
   }
-  const std::string missing = write(d / "missing.yaml", head + "    - file: {path: nothere.csv}\n");
+  const std::string missing = write_file(d / "missing.yaml", head + "    - file: {path: nothere.csv}\n");
   const Result r = run_scene(d, missing);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find(missing + ":11:"), std::string::npos) << r.output;
@@ -264,9 +255,9 @@ TEST(BadInput, SceneFileMissingOrAFolder) {
 // not stop the write, so this is the portable unwritable path).
 TEST(BadInput, OutputPathThatCannotBeWritten) {
   const fs::path d = temp_dir("unwritable");
-  write(d / "afile", "");
+  write_file(d / "afile", "");
   const std::string bad_h5 = (d / "afile" / "out.h5").string(), bad_csv = (d / "afile" / "out.csv").string();
-  const std::string scene = write(d / "s.yaml", kValid);
+  const std::string scene = write_file(d / "s.yaml", kValid);
   for (const auto& args : {" -o " + bad_h5 + " --csv " + (d / "ok.csv").string(),
                            " -o " + (d / "ok.h5").string() + " --csv " + bad_csv}) {
     const Result r = shell(std::string(TORSLIP_BINARY) + " run " + scene + args + " --quiet", 0, 60);
@@ -276,7 +267,7 @@ TEST(BadInput, OutputPathThatCannotBeWritten) {
     std::printf("[bad input] %-20s exit %d: %s", "unwritable output", r.status, r.output.c_str());
   }
   // From the scene's output.file, the message should point at that key (line 12 here).
-  const std::string from_scene = write(d / "from_scene.yaml", kValid + "output: {file: " + bad_h5 + "}\n");
+  const std::string from_scene = write_file(d / "from_scene.yaml", kValid + "output: {file: " + bad_h5 + "}\n");
   const Result r = shell(std::string(TORSLIP_BINARY) + " run " + from_scene + " --csv " + (d / "ok2.csv").string() +
                              " --quiet", 0, 60);
   EXPECT_EQ(r.status, 1) << r.output;
@@ -294,9 +285,9 @@ TEST(BadInput, OutputPathThatCannotBeWritten) {
 TEST(BadInput, ExistingOutputFilesAreOverwritten) {
   const fs::path d = temp_dir("existing");
   const std::string h5 = (d / "o.h5").string(), csv = (d / "o.csv").string();
-  write(h5, "not an HDF5 file\n");
-  write(csv, "old,content\n1,2\n3,4\n5,6\n7,8\n");
-  const Result r = shell(std::string(TORSLIP_BINARY) + " run " + write(d / "s.yaml", kValid) + " -o " + h5 +
+  write_file(h5, "not an HDF5 file\n");
+  write_file(csv, "old,content\n1,2\n3,4\n5,6\n7,8\n");
+  const Result r = shell(std::string(TORSLIP_BINARY) + " run " + write_file(d / "s.yaml", kValid) + " -o " + h5 +
                              " --csv " + csv + " --quiet", 0, 60);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(csv);

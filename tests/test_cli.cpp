@@ -9,38 +9,21 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
+using Result = torslip::testing::CommandResult;
+using torslip::testing::write_file;
 
 // Runs the built program with a shell command line, capturing stdout and stderr together.
 Result run(const std::string& args) {
-  const std::string cmd = std::string(TORSLIP_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return torslip::testing::capture(std::string(TORSLIP_BINARY) + " " + args + " 2>&1");
 }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("torslip_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string write(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-  return p.string();
-}
+fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("cli", name); }
 
 const char* kSpheres = R"(bodies:
   - {E: 207.0e9, nu: 0.3}
@@ -105,7 +88,7 @@ TEST(Cli, DefaultSceneWritesEveryNameOfTheInterface) {
 
 TEST(Cli, FieldsOnlyWhereAsked) {
   const fs::path d = temp_dir("fields");
-  const std::string scene = write(d / "s.yaml", std::string(kSpheres) +
+  const std::string scene = write_file(d / "s.yaml", std::string(kSpheres) +
                                   "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.1, steps: 2}\n"
                                   "output: {file: " + (d / "s.h5").string() + ", csv: " + (d / "s.csv").string() +
                                   ", fields: []}\n");
@@ -133,7 +116,7 @@ TEST(Cli, BadScenesExitOneNamingFileLineColumnAndKey) {
       {"missing_section", s, "history", 1},
   };
   for (const Case& c : cases) {
-    const std::string path = write(d / (c.name + ".yaml"), c.text);
+    const std::string path = write_file(d / (c.name + ".yaml"), c.text);
     const Result r = run("run " + path + " -o " + (d / "x.h5").string() + " --csv " + (d / "x.csv").string());
     EXPECT_EQ(r.status, 1) << c.name << ": " << r.output;
     const std::regex where(std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
@@ -150,7 +133,7 @@ TEST(Cli, GrossSlipUnderMomentControlExitsThreeAndKeepsEveryFinishedStep) {
     SCOPED_TRACE(method);
     const fs::path d = temp_dir(std::string("gross_") + method);
     const std::string h5 = (d / "g.h5").string(), csv = (d / "g.csv").string();
-    const std::string scene = write(d / "g.yaml", std::string(kSpheres) +
+    const std::string scene = write_file(d / "g.yaml", std::string(kSpheres) +
                                     "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.6, steps: 10}\n"
                                     "solver: {method: " + method + "}\n");
     const Result r = run("run " + scene + " -o " + h5 + " --csv " + csv);

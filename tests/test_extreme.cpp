@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "torslip/config.hpp"
 #include "torslip/elastic.hpp"
 #include "torslip/history.hpp"
@@ -597,30 +598,17 @@ TEST(Extreme, SignReversalAtEveryStep) {
 
 namespace {
 
-struct Cli {
-  int status = -1;
-  std::string output;
-};
+using Cli = torslip::testing::CommandResult;
 
 // Runs the built program; `limit_kb` caps its address space, so that a grid torslip fails to
 // refuse cannot take the machine's memory down with it.
 Cli run_cli(const std::string& args, long limit_kb = 0) {
   std::string cmd = std::string(TORSLIP_BINARY) + " " + args + " 2>&1";
   if (limit_kb > 0) cmd = "ulimit -v " + std::to_string(limit_kb) + "; " + cmd;
-  Cli r;
-  FILE* p = popen(("bash -c '" + cmd + "'").c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return torslip::testing::capture("bash -c '" + cmd + "'");
 }
 
-std::string temp_dir(const std::string& name) {
-  const std::string d = "/tmp/torslip_extreme_" + name + "_" + std::to_string(::getpid());
-  std::system(("rm -rf " + d + " && mkdir -p " + d).c_str());
-  return d;
-}
+std::string temp_dir(const std::string& name) { return torslip::testing::temp_dir("extreme", name).string(); }
 
 // CSV rows below the header, split into fields.
 std::vector<std::vector<std::string>> csv_rows(const std::string& path) {

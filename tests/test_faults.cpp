@@ -18,16 +18,13 @@
 #include <thread>
 #include <vector>
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("torslip_faults_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("faults", name); }
 
 // A run long enough to be stopped half-way: the sphere pair on a 24-element grid (484 elements),
 // 100 cycles of 80 steps.
@@ -167,12 +164,9 @@ TEST(Faults, SigkillLeavesCompleteRowsAndAReadableHdf5File) {
   const std::string cmd = "/usr/bin/python3 -c \"import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
                           "m = f['/series/M'][:]; t = f['/fields/traction']; "
                           "print(len(m), t.shape[0], int((m == m).all()))\" " + h5 + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096] = {0};
-  std::string out;
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int py = pclose(p);
-  ASSERT_EQ(WEXITSTATUS(py), 0) << out;
+  const torslip::testing::CommandResult py = torslip::testing::capture(cmd);
+  const std::string& out = py.output;
+  ASSERT_EQ(py.status, 0) << out;
   long n = -1, nt = -1, finite = -1;
   std::istringstream(out) >> n >> nt >> finite;
   EXPECT_GE(n, csv.rows) << out;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "torslip/output.hpp"
 
 namespace fs = std::filesystem;
@@ -635,12 +636,9 @@ print("h5py ok")
 )";
   const std::string cmd = python + " " + script.string() + " " + closed.string() + " " +
                           killed.string() + " " + (dir_ / "config.txt").string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  EXPECT_EQ(pclose(pipe), 0) << out;
+  const torslip::testing::CommandResult py = torslip::testing::capture(cmd);
+  const std::string& out = py.output;
+  EXPECT_EQ(py.status, 0) << out;
   EXPECT_NE(out.find("h5py ok"), std::string::npos) << out;
 }
 

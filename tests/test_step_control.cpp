@@ -9,17 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 int run(const std::string& args, std::string& output) {
-  FILE* p = popen((std::string(TORSLIP_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  char buf[4096];
-  output.clear();
-  while (std::fgets(buf, sizeof buf, p)) output += buf;
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  const torslip::testing::CommandResult r =
+      torslip::testing::capture(std::string(TORSLIP_BINARY) + " " + args + " 2>&1");
+  output = r.output;
+  return r.status;
 }
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
