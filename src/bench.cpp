@@ -58,18 +58,23 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Median over `repeats` batches of the time per call; a batch calls fn until min_seconds passed.
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Median over `repeats` batches of the time per call, by `clock` (thread CPU time unless said); a
+// batch calls fn until min_seconds passed.
 template <class Fn>
-double time_per_call(Fn&& fn, int repeats, double min_seconds) {
+double time_per_call(Fn&& fn, int repeats, double min_seconds, double (*clock)() = thread_seconds) {
   std::vector<double> t;
   for (int r = 0; r < std::max(1, repeats); ++r) {
-    const double t0 = thread_seconds();
+    const double t0 = clock();
     int calls = 0;
     double dt = 0.0;
     do {
       fn();
       ++calls;
-      dt = thread_seconds() - t0;
+      dt = clock() - t0;
     } while (dt < min_seconds);
     t.push_back(dt / calls);
   }
@@ -83,13 +88,13 @@ double time_once(Fn&& fn) {
   return thread_seconds() - t0;
 }
 
-double time_apply(const InfluenceOperator& A, const BenchOptions& o) {
+double time_apply(const InfluenceOperator& A, const BenchOptions& o, double (*clock)() = thread_seconds) {
   std::mt19937 rng(1);
   std::normal_distribution<double> normal;
   Eigen::VectorXd q(A.size()), u(A.size());
   for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = normal(rng);
   A.apply(q, u);  // first touch of the buffers outside the timing
-  return time_per_call([&] { A.apply(q, u); }, o.repeats, o.min_batch_seconds);
+  return time_per_call([&] { A.apply(q, u); }, o.repeats, o.min_batch_seconds, clock);
 }
 
 // Least-squares slope of log t against log N.
@@ -108,6 +113,15 @@ std::string fixed(double v, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
+}
+
+// One line of a slope list: "- name: slope (N = first to last)".
+void write_slope(std::ostream& out, const char* name, const std::vector<std::pair<double, double>>& pts) {
+  out << "\n- " << name << ": ";
+  if (auto s = loglog_slope(pts))
+    out << fixed(*s, 2) << " (N = " << fixed(pts.front().first, 0) << " to " << fixed(pts.back().first, 0) << ")";
+  else
+    out << "fewer than two rows";
 }
 
 // Three significant digits, in fixed notation for a table.
@@ -266,11 +280,7 @@ void step_section(const BenchOptions& o, std::ostream& out) {
   }
   out << "\nFitted slope of log(time per step) against log(N):";
   auto slope = [&out](const char* name, const std::vector<std::pair<double, double>>& pts) {
-    out << "\n- " << name << ": ";
-    if (auto s = loglog_slope(pts))
-      out << fixed(*s, 2) << " (N = " << fixed(pts.front().first, 0) << " to " << fixed(pts.back().first, 0) << ")";
-    else
-      out << "fewer than two rows";
+    write_slope(out, name, pts);
   };
   slope("cone, dense", dense_pts);
   slope("cone, FFT", fft_pts);
@@ -364,12 +374,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
   }
   out << "\nFitted slope of log(time per apply) against log(N):";
   auto slope = [&out](const char* name, const std::vector<std::pair<double, double>>& pts) {
-    out << "\n- " << name << ": ";
-    if (auto s = loglog_slope(pts))
-      out << fixed(*s, 2) << " (N = " << fixed(pts.front().first, 0) << " to "
-          << fixed(pts.back().first, 0) << ")";
-    else
-      out << "fewer than two rows";
+    write_slope(out, name, pts);
   };
   slope("dense", dense_pts);
   slope("FFT", fft_pts);
@@ -423,24 +428,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
         setenv("TORSLIP_THREADS", k == 0 ? "1" : std::to_string(std::thread::hardware_concurrency()).c_str(), 1);
         const FftInfluence F(g, c);
         mx = F.fft_nx(), my = F.fft_ny();
-        std::mt19937 rng(1);
-        std::normal_distribution<double> normal;
-        Eigen::VectorXd q(F.size()), u(F.size());
-        for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = normal(rng);
-        F.apply(q, u);
-        std::vector<double> runs;
-        for (int r = 0; r < std::max(1, o.repeats); ++r) {
-          const auto w0 = std::chrono::steady_clock::now();
-          int calls = 0;
-          double dt = 0.0;
-          do {
-            F.apply(q, u);
-            ++calls;
-            dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-          } while (dt < o.min_batch_seconds);
-          runs.push_back(dt / calls);
-        }
-        t[k] = median(runs);
+        t[k] = time_apply(F, o, wall_seconds);
       }
       out << "| " << g.size() << " | " << mx << " x " << my << " | " << sig3(1e3 * t[0]) << " | "
           << sig3(1e3 * t[1]) << " | " << fixed(t[0] / t[1], 2) << " |\n";

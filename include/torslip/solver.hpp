@@ -77,6 +77,8 @@ struct Residual {
   double force = 0.0;        // |Σ F_k| / Σ g_k
   double moment = 0.0;       // |Σ x_k × F_k − M| / Σ g_k |x_k − x̄| (moment control only)
   double max() const;
+  // "(cone …, complementarity …, force …, moment …)", for the solvers' messages.
+  std::string parts() const;
 };
 
 // Evaluates the residual of a candidate end-of-step state; also returns the slip increments.

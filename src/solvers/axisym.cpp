@@ -204,8 +204,7 @@ StepReport AxisymSolver::solve(const ContactState& prev, const StepTarget& targe
       why << "the iteration produced a non-finite value";
     else
       why << "residual " << res.max() << " above the tolerance " << cfg_.tolerance << " after " << it
-          << " iterations (cone " << res.cone << ", complementarity " << res.complementarity << ", force "
-          << res.force << ", moment " << res.moment << ")";
+          << " iterations " << res.parts();
     rep.why = why.str();
   }
   // The rigid motion: a rotation dθ about the circle's centre.

@@ -14,7 +14,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 #include "torslip/solver.hpp"
@@ -128,11 +127,6 @@ bool ConeSolver::solve_direct(const Eigen::MatrixXd& A, int m, const std::vector
     if (llt.info() != Eigen::Success) return false;
     X = llt.solve(rhs);
   }
-  if (nw == 0) {  // nothing to search for (twist control of a half-turn-symmetric contact)
-    dw.resize(0);
-    y = X.col(0);
-    return true;
-  }
   // Schur complement for the rigid motion: (G K⁻¹ Gᵀ) dw = r2 − G K⁻¹ r1.
   const Eigen::MatrixXd S = Gt.transpose() * X.rightCols(nw);
   dw = S.completeOrthogonalDecomposition().solve(r2 - Gt.transpose() * X.col(0));
@@ -157,16 +151,9 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     Minv[i] = 1.0 / (col_v[i].dot(S * col_v[i]) + Cdiag[i]);
   }
   const Eigen::MatrixXd MG = Minv.asDiagonal() * Gt;
-  const bool constrained = Gt.cols() > 0;  // none: twist control of a half-turn-symmetric contact
-  Eigen::LDLT<Eigen::MatrixXd> gram;
-  if (constrained) gram.compute(Gt.transpose() * MG);
-  // M-weighted least-squares multipliers of the constraints for a vector v: (GᵀM⁻¹G)⁻¹ v.
-  auto gram_solve = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    return constrained ? Eigen::VectorXd(gram.solve(v)) : Eigen::VectorXd::Zero(0);
-  };
+  const Eigen::LDLT<Eigen::MatrixXd> gram(Gt.transpose() * MG);
   auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& g) {
-    g = Minv.cwiseProduct(r);
-    if (constrained) g -= MG * gram.solve(MG.transpose() * r);
+    g = Minv.cwiseProduct(r) - MG * gram.solve(MG.transpose() * r);
   };
   Eigen::VectorXd dF(2 * n_), AdF(2 * n_);
   auto applyK = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
@@ -176,7 +163,7 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     out.resize(m);
     for (int i = 0; i < m; ++i) out[i] = col_v[i].dot(AdF.segment<2>(2 * col_el[i])) + Cdiag[i] * v[i];
   };
-  y = constrained ? Eigen::VectorXd(MG * gram.solve(r2)) : Eigen::VectorXd::Zero(m);  // feasible
+  y = MG * gram.solve(r2);  // satisfies the constraints
   Eigen::VectorXd Ky(m), r(m), g(m), q(m);
   applyK(y, Ky);
   r = Ky - r1;
@@ -207,9 +194,9 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
   }
   // Rounding in g leaves y slightly off the constraints; put it back (the equilibrium residual
   // is part of the convergence test, to 1e-10 of Σ g).
-  if (constrained) y += MG * gram.solve(r2 - Gt.transpose() * y);
+  y += MG * gram.solve(r2 - Gt.transpose() * y);
   applyK(y, Ky);
-  dw = gram_solve(MG.transpose() * (Ky - r1));
+  dw = gram.solve(MG.transpose() * (Ky - r1));
   return it;
 }
 
@@ -226,9 +213,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   // in the same linear solve as the forces, so a symmetry of the contact has nothing to spare
   // here (docs/THEORY.md, "Symmetry"): the equations also keep the operator's smoothest modes out
   // of the CG, and the multipliers come out zero where the symmetry says so.
-  std::vector<int> free_w = {0, 1};
-  if (!twist_control) free_w.push_back(2);
-  const int nw = static_cast<int>(free_w.size());
+  const int nw = twist_control ? 2 : 3;
 
   Eigen::VectorXd u(2 * n_), s(2 * n_), d0(2 * n_), Ad0(2 * n_);
   auto slips = [&](const Eigen::VectorXd& Fc, const Eigen::Vector3d& wc, Eigen::VectorXd& sc) {
@@ -290,12 +275,11 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       const Eigen::Vector2d v = col_v[i];
       if (is_slip[k]) Cdiag[i] = lambda[k] / p_.g[k];
       const Eigen::Vector3d Wv(v.x(), v.y(), (xh_[k] * v.y() - yh_[k] * v.x()) / L_);
-      for (int c = 0; c < nw; ++c) Gt(i, c) = Wv[free_w[c]];
+      Gt.row(i) = Wv.head(nw).transpose();
       r1[i] = v.x() * (s[2 * k] - Ad0[2 * k]) + v.y() * (s[2 * k + 1] - Ad0[2 * k + 1]);
     }
     const Eigen::Vector3d r2full = target_res - resultant(F + d0);
-    Eigen::VectorXd r2(nw);
-    for (int c = 0; c < nw; ++c) r2[c] = r2full[free_w[c]];
+    const Eigen::VectorXd r2 = r2full.head(nw);
 
     Eigen::VectorXd y, dw;
     if (Ad && m <= kDirectLimit) {
@@ -324,7 +308,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       }
     }
     Eigen::Vector3d dw3 = Eigen::Vector3d::Zero();
-    for (int c = 0; c < nw; ++c) dw3[free_w[c]] = dw[c];
+    dw3.head(nw) = dw;
 
     // Backtracking on the natural-map merit; a semismooth Newton step is accepted when it
     // decreases it (or after the last halving, since the merit is not smooth).
@@ -357,8 +341,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       why << "the iteration produced a non-finite value";
     else
       why << "residual " << res.max() << " above the tolerance " << cfg_.tolerance << " after " << it
-          << " iterations (cone " << res.cone << ", complementarity " << res.complementarity
-          << ", force " << res.force << ", moment " << res.moment << ")";
+          << " iterations " << res.parts();
     rep.why = why.str();
   }
   rep.increment = to_origin(w);

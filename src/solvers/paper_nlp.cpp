@@ -205,8 +205,7 @@ StepReport PaperNlpSolver::solve(const ContactState& prev, const StepTarget& tar
     std::ostringstream why;
     why << "paper-nlp did not converge (the paper warns its nonlinear program may not): KINSOL "
         << paper::kinsol_flag(flag) << " after " << nni << " iterations, residual " << res.max()
-        << " above " << tol_ << " (cone " << res.cone << ", complementarity " << res.complementarity
-        << ", force " << res.force << ", moment " << res.moment << ")";
+        << " above " << tol_ << " " << res.parts();
     rep.why = why.str();
   }
   return rep;

@@ -2,6 +2,7 @@
 // residual every solver is checked against.
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <unordered_map>
 
 #include "torslip/solver.hpp"
@@ -117,6 +118,13 @@ ContactState ContactState::unloaded(int n) {
   s.s = Eigen::VectorXd::Zero(2 * n);
   s.slip = Eigen::VectorXi::Zero(n);
   return s;
+}
+
+std::string Residual::parts() const {
+  std::ostringstream o;
+  o << "(cone " << cone << ", complementarity " << complementarity << ", force " << force << ", moment "
+    << moment << ")";
+  return o.str();
 }
 
 double Residual::max() const { return std::max(std::max(cone, complementarity), std::max(force, moment)); }
