@@ -148,7 +148,7 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   switch (method_) {
     case Method::automatic:
     case Method::axisym:  // resolved above
-    case Method::cone: solver_ = make_cone_solver(*problem_, scene_.solver); break;
+    case Method::cone: solver_ = make_cone_solver(*problem_, scene_.solver, &compliance); break;
     case Method::paper_lp: solver_ = make_paper_lp_solver(*problem_, scene_.solver); break;
     case Method::paper_nlp: solver_ = make_paper_nlp_solver(*problem_, scene_.solver); break;
   }

@@ -107,8 +107,19 @@ class StepSolver {
 };
 
 // The exact incremental solver (semismooth Newton on the stick/slip active set, docs/THEORY.md).
+// With the half-spaces' compliance and an FFT operator on a large grid, each step starts from the
+// same step solved on a grid twice as coarse (recursively: the nested start, docs/THEORY.md).
 std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem,
-                                             const SolverConfig& config);
+                                             const SolverConfig& config,
+                                             const Compliance* compliance = nullptr);
+
+// A grid twice as coarse: each 2×2 block of lattice cells holding elements becomes one element of
+// side 2h at the block's centre, with the block's summed normal force and friction bound.
+struct CoarseGrid {
+  ContactGrid grid;
+  std::vector<int> parent;  // fine element k lies in coarse element parent[k]
+};
+CoarseGrid coarsen(const ContactGrid& fine);
 
 // The axisymmetric ring path (include/torslip/axisym.hpp): the same incremental problem for one
 // circle in rings, by a primal–dual active set method; state.F holds (0, τ_i area_i) per ring.

@@ -24,10 +24,12 @@ namespace {
 
 class ConeSolver final : public StepSolver {
  public:
-  ConeSolver(const ContactProblem& p, const SolverConfig& c) : p_(p), cfg_(c), n_(p.size()) {
+  ConeSolver(const ContactProblem& p, const SolverConfig& c, const Compliance* compliance)
+      : p_(p), cfg_(c), n_(p.size()) {
     xh_ = p.grid.x.array() - p.centroid.x();
     yh_ = p.grid.y.array() - p.centroid.y();
     L_ = p.radius;
+    if (compliance && !p.A.dense() && n_ >= kNestedMin) build_coarse(*compliance);
   }
   std::string name() const override { return "cone"; }
   bool incremental() const override { return true; }
@@ -66,8 +68,25 @@ class ConeSolver final : public StepSolver {
     return m;
   }
 
+  // The same step on a grid twice as coarse, whose solution the Newton iteration starts from.
+  struct Coarse {
+    CoarseGrid grid;
+    std::unique_ptr<InfluenceOperator> A;
+    std::unique_ptr<ContactProblem> problem;
+    std::unique_ptr<StepSolver> solver;
+    std::vector<int> lattice;  // coarse element at each cell of the coarse lattice, −1 for none
+    int ix0 = 0, iy0 = 0, sx = 0, sy = 0;
+  };
+  void build_coarse(const Compliance& compliance);
+  // The start interpolated from the coarse step: F_old plus the coarse increment of F/g, bilinear
+  // on the coarse lattice, kept inside each friction circle; w the coarse rigid motion. Returns
+  // false when the coarse step did not converge.
+  bool nested_start(const ContactState& prev, const StepTarget& target, Eigen::VectorXd& F,
+                    Eigen::Vector3d& w);
+
   const ContactProblem& p_;
   SolverConfig cfg_;
+  std::unique_ptr<Coarse> coarse_;
   int n_;
   Eigen::ArrayXd xh_, yh_;
   // Direct solve of the reduced Newton system from the assembled matrix.
@@ -85,10 +104,91 @@ class ConeSolver final : public StepSolver {
   long cg_iterations_ = 0;
   // Above this many unknowns a Cholesky factorisation costs more than the CG products.
   static constexpr int kDirectLimit = 6000;
-  // Largest relative accuracy asked of a CG solve far from the solution (Eisenstat–Walker style
-  // forcing: the linear solve need only be a little more accurate than the Newton step).
-  static constexpr double kEtaMax = 1e-3;
+  // Largest relative accuracy asked of a CG solve far from the solution: the forcing term is
+  // min(kEtaMax, residual/10), which keeps Newton's quadratic convergence near the solution
+  // (Eisenstat and Walker) while the early, inaccurate steps cost few CG iterations. 0.1 here
+  // made the Newton iteration stall on a disconnected contact (tests/test_nested.cpp).
+  static constexpr double kEtaMax = 1e-2;
+  // Grids from this many elements start each step from the step solved on a coarser grid; the
+  // coarsest grid of the recursion has at least a quarter of it. The nested start halved the
+  // time of the bench's hardest step from 2 040 elements on (docs/PERFORMANCE.md).
+  static constexpr int kNestedMin = 2000;
+  // The coarse step is solved to this residual, within this many iterations: its own
+  // discretisation error is larger, and a start is not worth a long search.
+  static constexpr double kCoarseTolerance = 1e-5;
+  static constexpr int kCoarseMaxIterations = 30;
 };
+
+void ConeSolver::build_coarse(const Compliance& compliance) {
+  auto c = std::make_unique<Coarse>();
+  c->grid = coarsen(p_.grid);
+  const ContactGrid& g = c->grid.grid;
+  c->A = make_influence(g, compliance, OperatorKind::fft);
+  c->problem = std::make_unique<ContactProblem>(g, *c->A);
+  SolverConfig cc = cfg_;
+  cc.tolerance = std::max(cfg_.tolerance, kCoarseTolerance);
+  cc.max_iterations = std::min(cfg_.max_iterations, kCoarseMaxIterations);
+  c->solver = std::make_unique<ConeSolver>(*c->problem, cc, &compliance);
+  c->ix0 = g.ix.minCoeff();
+  c->iy0 = g.iy.minCoeff();
+  c->sx = g.ix.maxCoeff() - c->ix0 + 1;
+  c->sy = g.iy.maxCoeff() - c->iy0 + 1;
+  c->lattice.assign(static_cast<std::size_t>(c->sx) * c->sy, -1);
+  for (int j = 0; j < g.size(); ++j)
+    c->lattice[static_cast<std::size_t>(g.iy[j] - c->iy0) * c->sx + (g.ix[j] - c->ix0)] = j;
+  coarse_ = std::move(c);
+}
+
+bool ConeSolver::nested_start(const ContactState& prev, const StepTarget& target, Eigen::VectorXd& F,
+                              Eigen::Vector3d& w) {
+  const Coarse& c = *coarse_;
+  const int m = c.problem->size();
+  ContactState prev_c = ContactState::unloaded(m), next_c;
+  for (int k = 0; k < n_; ++k) prev_c.F.segment<2>(2 * c.grid.parent[k]) += prev.F.segment<2>(2 * k);
+  prev_c.motion = prev.motion;
+  // A target the coarse contact cannot carry (its largest moment differs from this one's by the
+  // discretisation) would only cost the coarse solver its iteration limit.
+  if (target.control == Control::moment && std::abs(target.value) >= c.problem->max_moment) return false;
+  const StepReport rc = c.solver->solve(prev_c, target, next_c);
+  if (!rc.converged) return false;
+  // The coarse increment of the utilisation F/g, per coarse element.
+  Eigen::VectorXd dtau(2 * m);
+  for (int j = 0; j < m; ++j) {
+    const double gj = c.problem->g[j];
+    dtau.segment<2>(2 * j) = gj > 0.0 ? Eigen::Vector2d((next_c.F - prev_c.F).segment<2>(2 * j) / gj)
+                                      : Eigen::Vector2d::Zero();
+  }
+  // Fine cell i lies at coarse lattice coordinate (i − 1/2)/2: bilinear weights over the four
+  // nearest coarse centres, renormalised over those that hold an element.
+  const ContactGrid& fg = p_.grid;
+  F = prev.F;
+  for (int k = 0; k < n_; ++k) {
+    const double xi = 0.5 * (fg.ix[k] - 0.5) - c.ix0, eta = 0.5 * (fg.iy[k] - 0.5) - c.iy0;
+    const int bx = static_cast<int>(std::floor(xi)), by = static_cast<int>(std::floor(eta));
+    const double fx = xi - bx, fy = eta - by;
+    Eigen::Vector2d d = Eigen::Vector2d::Zero();
+    double wsum = 0.0;
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        const int X = bx + a, Y = by + b;
+        if (X < 0 || Y < 0 || X >= c.sx || Y >= c.sy) continue;
+        const int j = c.lattice[static_cast<std::size_t>(Y) * c.sx + X];
+        if (j < 0) continue;
+        const double wt = (a ? fx : 1.0 - fx) * (b ? fy : 1.0 - fy);
+        d += wt * dtau.segment<2>(2 * j);
+        wsum += wt;
+      }
+    if (wsum > 0.0) d /= wsum;
+    Eigen::Vector2d Fk = F.segment<2>(2 * k) + p_.g[k] * d;
+    const double fn = std::hypot(Fk.x(), Fk.y());
+    if (fn > p_.g[k]) Fk *= p_.g[k] / fn;
+    F.segment<2>(2 * k) = Fk;
+  }
+  // The coarse rigid motion, from the origin to this grid's centroid.
+  const RigidMotion& r = rc.increment;
+  w = Eigen::Vector3d(r.dx - r.twist * p_.centroid.y(), r.dy + r.twist * p_.centroid.x(), L_ * r.twist);
+  return true;
+}
 
 bool ConeSolver::solve_direct(const Eigen::MatrixXd& A, int m, const std::vector<int>& col_el,
                               const std::vector<Eigen::Vector2d>& col_v, const Eigen::VectorXd& Cdiag,
@@ -242,6 +342,20 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   };
 
   Residual res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
+  if (coarse_ && res.max() > cfg_.tolerance) {
+    Eigen::VectorXd F_n;
+    Eigen::Vector3d w_n;
+    // Taken whenever the coarse step converged: its residual is no guide, since F_old with no
+    // motion violates only the target, while the interpolated start carries the coarse grid's
+    // discretisation error into every slip, but it has the stick/slip split nearly right.
+    if (nested_start(prev, target, F_n, w_n)) {
+      if (twist_control) w_n[2] = w[2];
+      F = F_n, w = w_n;
+      res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
+      slips(F, w, s);
+      phi = merit(F, s, resultant(F) - target_res, twist_control);
+    }
+  }
   int it = 0;
   for (; res.max() > cfg_.tolerance && it < cfg_.max_iterations; ++it) {
     // Active set from z = F + ρ s.
@@ -288,8 +402,11 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
         break;
       }
     } else {
-      // Inexact Newton: the linear solve need only be a little more accurate than the step.
-      const double eta = std::clamp(1e-2 * res.max(), 1e-14, kEtaMax);
+      // Inexact Newton: the linear solve need only be a little more accurate than the step, and
+      // near the end no more accurate than the tolerance needs: the step's residual is about
+      // res² + eta·res, so eta = 0.1 tol/res leaves it ten times below the tolerance.
+      const double eta =
+          std::clamp(0.1 * std::max(res.max(), cfg_.tolerance / res.max()), 1e-14, kEtaMax);
       cg_iterations_ += solve_projected_cg(m, col_el, col_v, Cdiag, Gt, r1, r2, eta, y, dw);
     }
 
@@ -368,8 +485,9 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
 
 }  // namespace
 
-std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem, const SolverConfig& config) {
-  return std::make_unique<ConeSolver>(problem, config);
+std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem, const SolverConfig& config,
+                                             const Compliance* compliance) {
+  return std::make_unique<ConeSolver>(problem, config, compliance);
 }
 
 }  // namespace torslip
