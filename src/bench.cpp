@@ -242,7 +242,10 @@ void step_section(const BenchOptions& o, std::ostream& out) {
          "half the largest moment: every element starts in stick, so it is the hardest step of a\n"
          "ramp. Each row runs in a child process of its own: peak memory is that process's peak\n"
          "resident memory (grid, operator, solver and all), time per step is wall time (set-up,\n"
-         "the grid, operator and FFTW planning, is apart). N: elements (rings for axisym).\n\n"
+         "the grid, operator and FFTW planning, is apart). N: elements (rings for axisym). From\n"
+         "2 000 elements cone starts each step from the step solved on a grid twice as coarse\n"
+         "(recursively); its Newton iterations are those of the finest grid, and the rows with\n"
+         "the nested start off (solver.nested_start: off) start from the previous state.\n\n"
          "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | peak memory (MiB) | twist (rad) |\n"
          "|---|---|---:|---:|---:|---:|---:|---:|\n";
   const std::string one_step = "    - ramp: {to: 0.26, steps: 1}\n";
@@ -267,6 +270,9 @@ void step_section(const BenchOptions& o, std::ostream& out) {
     }
     const StepRun f = run_in_child(sphere_scene(grid, "{method: cone, operator: fft}", one_step));
     row("cone", "fft", f);
+    if (std::find(o.step_plain_sizes.begin(), o.step_plain_sizes.end(), target) != o.step_plain_sizes.end())
+      row("cone, nested start off", "fft",
+          run_in_child(sphere_scene(grid, "{method: cone, operator: fft, nested_start: off}", one_step)));
     if (f.ok) {
       fft_pts.emplace_back(f.elements, f.step_sum);
       if (f.elements >= 9000) fft_pts_1e4.emplace_back(f.elements, f.step_sum);

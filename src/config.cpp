@@ -773,7 +773,8 @@ void read_history(const Reader& r, const Node& n, HistoryConfig& history) {
 // solver, output
 
 void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
-  const Map m(r, n, "solver", {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings"});
+  const Map m(r, n, "solver",
+              {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings", "nested_start"});
   solver.mark = r.mark(n);
   if (m.has("method")) {
     solver.method = static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",
@@ -785,6 +786,8 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
         r.word(*m.get("operator"), m.path("operator"), "operator", {"auto", "dense", "fft"}));
     solver.operator_mark = r.mark(*m.get("operator"));
   }
+  if (m.has("nested_start"))
+    solver.nested_start = r.word(*m.get("nested_start"), m.path("nested_start"), "nested_start", {"auto", "off"}) == 0;
   if (m.has("rings")) {
     solver.rings = m.integer("rings", 2, max_rings);
     solver.rings_mark = r.mark(*m.get("rings"));

@@ -282,6 +282,16 @@ TEST_F(Config, MethodsAndNumberForms) {
   EXPECT_EQ(s.body1.nu, 0.5);
 }
 
+TEST_F(Config, NestedStartIsOnUnlessTurnedOff) {
+  EXPECT_TRUE(parse(kHertzScene).solver.nested_start);
+  const std::string on = replace(kHertzScene, "method: auto,", "method: auto, nested_start: auto,");
+  EXPECT_TRUE(parse(on).solver.nested_start);
+  const std::string off = replace(kHertzScene, "method: auto,", "method: auto, nested_start: off,");
+  EXPECT_FALSE(parse(off).solver.nested_start);
+  expect_error(replace(kHertzScene, "method: auto,", "method: auto, nested_start: no,"), "scene.yaml:17:38",
+               "solver.nested_start", "auto");
+}
+
 // The cases the brief lists, each with its exact place.
 
 TEST_F(Config, MisspeltKey) {

@@ -46,6 +46,8 @@ struct BenchOptions {
   // the largest moment: the hardest step of a ramp (every element starts in stick).
   std::vector<int> step_sizes = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000, 500000, 1000000};
   int step_dense_max = 2100;   // dense operator rows up to this many elements
+  // Sizes that also get a row with the cone solver's nested start off (solver.nested_start: off).
+  std::vector<int> step_plain_sizes = {10000, 100000, 1000000};
   std::vector<int> step_rings = {25, 50, 100, 200, 400, 800};  // the axisymmetric path
   int cycle_n = 256;           // the cycle row: elements across the contact (0: no cycle row)
   int cycle_steps = 100;       // steps of its one moment cycle

@@ -29,7 +29,7 @@ class ConeSolver final : public StepSolver {
     xh_ = p.grid.x.array() - p.centroid.x();
     yh_ = p.grid.y.array() - p.centroid.y();
     L_ = p.radius;
-    if (compliance && !p.A.dense() && n_ >= kNestedMin) build_coarse(*compliance);
+    if (compliance && c.nested_start && !p.A.dense() && n_ >= kNestedMin) build_coarse(*compliance);
   }
   std::string name() const override { return "cone"; }
   bool incremental() const override { return true; }
