@@ -170,7 +170,7 @@ std::string sphere_scene(const std::string& grid, const std::string& solver, con
 
 struct StepRun {
   bool ok = false;
-  int elements = 0, steps = 0, iterations = 0;
+  int elements = 0, steps = 0, iterations = 0, linear_iterations = 0;
   double setup = 0.0;      // s, wall: grid, operator (FFTW planning), problem
   double step_sum = 0.0;   // s, wall, over the steps
   double step_max = 0.0;
@@ -202,6 +202,7 @@ StepRun run_in_child(const std::string& yaml) {
           [&](const StepData& d) {
             ++c.steps;
             c.iterations += d.iterations;
+            c.linear_iterations += d.linear_iterations;
             c.step_sum += d.wall_time;
             c.step_max = std::max(c.step_max, d.wall_time);
           },
@@ -244,20 +245,22 @@ void step_section(const BenchOptions& o, std::ostream& out) {
          "resident memory (grid, operator, solver and all), time per step is wall time (set-up,\n"
          "the grid, operator and FFTW planning, is apart). N: elements (rings for axisym). From\n"
          "2 000 elements cone starts each step from the step solved on a grid twice as coarse\n"
-         "(recursively); its Newton iterations are those of the finest grid, and the rows with\n"
-         "the nested start off (solver.nested_start: off) start from the previous state.\n\n"
-         "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | peak memory (MiB) | twist (rad) |\n"
-         "|---|---|---:|---:|---:|---:|---:|---:|\n";
+         "(recursively); its Newton and CG iterations are those of the finest grid (CG: the\n"
+         "conjugate-gradient iterations of the FFT path, one operator product each), and the\n"
+         "rows with the nested start off (solver.nested_start: off) start from the previous state.\n\n"
+         "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | CG iterations | peak memory (MiB) | twist (rad) |\n"
+         "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   const std::string one_step = "    - ramp: {to: 0.26, steps: 1}\n";
   std::vector<std::pair<double, double>> fft_pts, fft_pts_1e4, dense_pts, ring_pts;
   auto row = [&](const char* solver, const char* op, const StepRun& r) {
     out << "| " << solver << " | " << op << " | ";
     if (!r.ok) {
-      out << "- | - | - | - | - | failed: " << r.why << " |\n";
+      out << "- | - | - | - | - | - | failed: " << r.why << " |\n";
       return;
     }
     out << r.elements << " | " << sig3(r.setup) << " | " << sig3(r.step_sum / std::max(1, r.steps)) << " | "
-        << r.iterations << " | " << sig3(r.peak_mib) << " | " << std::setprecision(6) << r.twist << " |\n";
+        << r.iterations << " | " << (r.linear_iterations > 0 ? std::to_string(r.linear_iterations) : "-")
+        << " | " << sig3(r.peak_mib) << " | " << std::setprecision(6) << r.twist << " |\n";
     out.flush();
   };
   for (int target : o.step_sizes) {

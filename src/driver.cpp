@@ -40,7 +40,7 @@ bool finite_state(const ContactState& s) {
 struct StepOutcome {
   bool converged = true;
   std::string why;
-  int iterations = 0, substeps = 0;
+  int iterations = 0, substeps = 0, linear_iterations = 0;
   double residual = 0.0, dissipation = 0.0;
   RigidMotion increment;
 };
@@ -50,6 +50,7 @@ void solve_split(StepSolver& solver, const ContactState& from, double from_value
   ContactState trial;
   const StepReport rep = solver.solve(from, {control, to_value}, trial);
   out.iterations += rep.iterations;
+  out.linear_iterations += rep.linear_iterations;
   if (rep.converged && finite_state(trial)) {
     to = std::move(trial);
     out.substeps += 1;
@@ -214,6 +215,7 @@ int Simulation::run(const std::function<void(const StepData&)>& on_step,
     d.state = &state_;
     d.increment = out.increment;
     d.iterations = out.iterations;
+    d.linear_iterations = out.linear_iterations;
     d.substeps = out.substeps;
     d.residual = out.residual;
     d.dissipation = dissipation;

@@ -27,6 +27,7 @@ struct StepData {
   const ContactState* state = nullptr;
   RigidMotion increment;     // the step's rigid-motion increment
   int iterations = 0;        // solver iterations, failed attempts included
+  int linear_iterations = 0; // the cone solver's CG iterations on the finest grid, likewise
   int substeps = 0;          // 1 unless the step was split
   double residual = 0.0;     // of the recorded state
   double dissipation = 0.0;  // cumulative, J

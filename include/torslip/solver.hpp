@@ -94,6 +94,7 @@ struct StepReport {
   bool converged = false;
   std::string why;           // when not converged
   double dissipation = 0.0;  // Σ F_k · s_k over the step, J
+  int linear_iterations = 0;  // conjugate-gradient iterations on this grid (cone with FFT products)
 };
 
 class StepSolver {

@@ -101,7 +101,6 @@ class ConeSolver final : public StepSolver {
 
   double L_ = 1.0;
   Eigen::MatrixXd AP_, K_;
-  long cg_iterations_ = 0;
   // Above this many unknowns a Cholesky factorisation costs more than the CG products.
   static constexpr int kDirectLimit = 6000;
   // Largest relative accuracy asked of a CG solve far from the solution: the forcing term is
@@ -407,7 +406,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       // res² + eta·res, so eta = 0.1 tol/res leaves it ten times below the tolerance.
       const double eta =
           std::clamp(0.1 * std::max(res.max(), cfg_.tolerance / res.max()), 1e-14, kEtaMax);
-      cg_iterations_ += solve_projected_cg(m, col_el, col_v, Cdiag, Gt, r1, r2, eta, y, dw);
+      rep.linear_iterations += solve_projected_cg(m, col_el, col_v, Cdiag, Gt, r1, r2, eta, y, dw);
     }
 
     // Full step: stick forces move by y, slip forces turn along their circle by ψ/g.
