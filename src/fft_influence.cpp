@@ -27,7 +27,8 @@ std::mutex& planner_mutex() {
 }
 
 // FFTW_MEASURE times several algorithms on the real buffers before it picks one. Measured on
-// this machine (2 cores; the two transforms and the two inverses of one apply, square lattice):
+// this machine (2 cores; the two transforms and the two inverses of one apply, square lattice;
+// with the full 2D plans that the row-pruned passes below replaced):
 //   lattice          72²      240²     720²     1440²    2268²
 //   ESTIMATE plan    0.007 s  0.008 s  0.013 s  0.017 s  0.005 s
 //   MEASURE plan     0.41 s   1.33 s   2.82 s   4.65 s   3.25 s
@@ -69,29 +70,38 @@ struct FftWorkspace {
   // my rows of 2(mx/2 + 1) doubles, the last one or two of each row padding for the spectrum.
   double* buf = nullptr;
   std::size_t dist = 0;  // doubles per array
-  fftw_plan forward = nullptr, inverse = nullptr;
-  int threads = 1;  // FFTW threads of the two plans
+  int mx = 0, my = 0, sy = 0;
+  // The 2D transform in its two passes, so that rows known to be zero are left out: only the
+  // first sy rows hold elements, so the forward row pass transforms those sy rows, and the
+  // inverse row pass only the sy rows read back (a quarter of the work of a full 2D transform).
+  // The column passes run over every column of the half spectrum. rows_all: every row, for the
+  // kernel's spectrum in the constructor.
+  fftw_plan rows_forward = nullptr, rows_all = nullptr, cols_forward = nullptr, cols_inverse = nullptr,
+            rows_inverse = nullptr;
+  int threads = 1;  // FFTW threads of the plans
 
-  FftWorkspace(int mx, int my) {
-    const int row = 2 * (mx / 2 + 1);
+  FftWorkspace(int mx_, int my_, int sy_) : mx(mx_), my(my_), sy(sy_) {
+    const int row = 2 * (mx / 2 + 1), crow = mx / 2 + 1;
     dist = static_cast<std::size_t>(my) * row;
     buf = fftw_alloc_real(2 * dist);
     if (!buf) throw std::bad_alloc();
-    const int n[2] = {my, mx};
-    const int real_embed[2] = {my, row};
-    const int complex_embed[2] = {my, mx / 2 + 1};
     auto* spec = reinterpret_cast<fftw_complex*>(buf);
-    const int cdist = static_cast<int>(dist / 2);
+    const int n[1] = {mx}, m[1] = {my};
     std::lock_guard lock(planner_mutex());
     static const bool threads_ready = fftw_init_threads() != 0;
     threads = threads_ready ? transform_threads(mx, my) : 1;
     fftw_plan_with_nthreads(threads);
-    // Planning may overwrite the buffer (FFTW_MEASURE): it holds nothing yet.
-    forward = fftw_plan_many_dft_r2c(2, n, 2, buf, real_embed, 1, static_cast<int>(dist), spec,
-                                     complex_embed, 1, cdist, kPlannerFlags);
-    inverse = fftw_plan_many_dft_c2r(2, n, 2, spec, complex_embed, 1, cdist, buf, real_embed, 1,
-                                     static_cast<int>(dist), kPlannerFlags);
-    if (!forward || !inverse) {
+    // Planning may overwrite the buffer (FFTW_MEASURE): it holds nothing yet. Each plan does one
+    // component; apply runs it on the second component's array with fftw_execute_dft*, which
+    // keeps the alignment (dist is even).
+    rows_forward = fftw_plan_many_dft_r2c(1, n, sy, buf, nullptr, 1, row, spec, nullptr, 1, crow, kPlannerFlags);
+    rows_inverse = fftw_plan_many_dft_c2r(1, n, sy, spec, nullptr, 1, crow, buf, nullptr, 1, row, kPlannerFlags);
+    cols_forward = fftw_plan_many_dft(1, m, crow, spec, nullptr, crow, 1, spec, nullptr, crow, 1, FFTW_FORWARD,
+                                      kPlannerFlags);
+    cols_inverse = fftw_plan_many_dft(1, m, crow, spec, nullptr, crow, 1, spec, nullptr, crow, 1, FFTW_BACKWARD,
+                                      kPlannerFlags);
+    rows_all = fftw_plan_many_dft_r2c(1, n, my, buf, nullptr, 1, row, spec, nullptr, 1, crow, FFTW_ESTIMATE);
+    if (!rows_forward || !rows_inverse || !cols_forward || !cols_inverse || !rows_all) {
       release();
       throw std::runtime_error("FftInfluence: FFTW could not plan the transforms");
     }
@@ -103,12 +113,28 @@ struct FftWorkspace {
   FftWorkspace(const FftWorkspace&) = delete;
   FftWorkspace& operator=(const FftWorkspace&) = delete;
 
+  fftw_complex* spectrum(int component) const { return reinterpret_cast<fftw_complex*>(buf + component * dist); }
+  double* real(int component) const { return buf + component * dist; }
+  // Forward transform of both components; rows sy.. must hold zeros (all rows: every_row).
+  void forward(bool every_row = false) const {
+    for (int c = 0; c < 2; ++c) {
+      fftw_execute_dft_r2c(every_row ? rows_all : rows_forward, real(c), spectrum(c));
+      fftw_execute_dft(cols_forward, spectrum(c), spectrum(c));
+    }
+  }
+  // Inverse transform of both components, unnormalised; only rows 0..sy-1 are valid after it.
+  void inverse() const {
+    for (int c = 0; c < 2; ++c) {
+      fftw_execute_dft(cols_inverse, spectrum(c), spectrum(c));
+      fftw_execute_dft_c2r(rows_inverse, spectrum(c), real(c));
+    }
+  }
+
  private:
   void release() {
-    if (forward) fftw_destroy_plan(forward);
-    if (inverse) fftw_destroy_plan(inverse);
+    for (fftw_plan* p : {&rows_forward, &rows_all, &cols_forward, &cols_inverse, &rows_inverse})
+      if (*p) fftw_destroy_plan(*p), *p = nullptr;
     fftw_free(buf);
-    forward = inverse = nullptr;
     buf = nullptr;
   }
 };
@@ -124,7 +150,7 @@ FftInfluence::FftInfluence(const ContactGrid& grid, const Compliance& c) {
   const int sy = grid.iy.maxCoeff() - iy0 + 1;
   mx_ = smooth_size(2 * sx - 1);
   my_ = smooth_size(2 * sy - 1);
-  work_ = std::make_unique<FftWorkspace>(mx_, my_);
+  work_ = std::make_unique<FftWorkspace>(mx_, my_, sy);
 
   const int row = 2 * (mx_ / 2 + 1);
   for (int k = 0; k < N; ++k)
@@ -159,14 +185,14 @@ FftInfluence::FftInfluence(const ContactGrid& grid, const Compliance& c) {
   kxx_.resize(nspec);
   kxy_.resize(nspec);
   kyy_.resize(nspec);
-  fftw_execute(work_->forward);
+  work_->forward(true);
   for (std::size_t t = 0; t < nspec; ++t) {
     kxx_[t] = kx[2 * t] * scale;
     kxy_[t] = ky[2 * t] * scale;
   }
   std::copy(yy.begin(), yy.end(), kx);
   std::memset(ky, 0, work_->dist * sizeof(double));
-  fftw_execute(work_->forward);
+  work_->forward(true);
   for (std::size_t t = 0; t < nspec; ++t) kyy_[t] = kx[2 * t] * scale;
 }
 
@@ -199,7 +225,7 @@ void FftInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q,
     bx[cell_[k]] = q[2 * k];
     by[cell_[k]] = q[2 * k + 1];
   }
-  fftw_execute(work_->forward);
+  work_->forward();
   // Û = K̂ Q̂ at each frequency, K̂ real and symmetric.
   const std::size_t nspec = kxx_.size();
   const double* kxx = kxx_.data();
@@ -213,7 +239,7 @@ void FftInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q,
     by[2 * t] = kxy[t] * xr + kyy[t] * yr;
     by[2 * t + 1] = kxy[t] * xi + kyy[t] * yi;
   }
-  fftw_execute(work_->inverse);
+  work_->inverse();
   for (int k = 0; k < N; ++k) {
     u[2 * k] = bx[cell_[k]];
     u[2 * k + 1] = by[cell_[k]];
