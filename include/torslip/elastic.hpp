@@ -65,7 +65,8 @@ struct FftWorkspace;  // FFTW plans and transform buffers (src/fft_influence.cpp
 // lattice. One apply is 2 forward r2c transforms, a pointwise 2×2 product with the kernel's
 // spectrum and 2 inverse c2r transforms on an Mx × My lattice, M the smallest even 2-3-5-7-smooth
 // size >= 2s − 1 (s: the elements' bounding box on the lattice), so that the offsets
-// −(s−1)..(s−1) do not wrap onto each other. Memory and time scale with the lattice,
+// −(s−1)..(s−1) do not wrap onto each other. Each 2D transform is a row pass and a column pass,
+// the row passes only over the rows that hold elements. Memory and time scale with the lattice,
 // O(M log M) per apply, instead of the dense operator's 32 N² bytes.
 //
 // Not thread-safe: apply() writes the operator's own transform buffers, so one operator is used
