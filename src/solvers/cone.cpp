@@ -103,11 +103,14 @@ class ConeSolver final : public StepSolver {
   Eigen::MatrixXd AP_, K_;
   // Above this many unknowns a Cholesky factorisation costs more than the CG products.
   static constexpr int kDirectLimit = 6000;
-  // Largest relative accuracy asked of a CG solve far from the solution: the forcing term is
-  // min(kEtaMax, residual/10), which keeps Newton's quadratic convergence near the solution
-  // (Eisenstat and Walker) while the early, inaccurate steps cost few CG iterations. 0.1 here
-  // made the Newton iteration stall on a disconnected contact (tests/test_nested.cpp).
-  static constexpr double kEtaMax = 1e-2;
+  // The forcing term, the relative accuracy asked of a CG solve: min(cap, factor × residual),
+  // which keeps Newton's quadratic convergence near the solution (Eisenstat and Walker). From the
+  // nested start the stick/slip split is nearly right and a loose solve does (1e-2, 0.1; a cap
+  // of 0.1 made the Newton iteration stall on the disconnected contact of tests/test_nested.cpp).
+  // From the previous state the split moves by a band an iteration and needs the tighter one
+  // (1e-3, 1e-2): the loose one took 15 and, in another run, 86 Newton iterations on 10⁶ elements.
+  static constexpr double kEtaMaxNested = 1e-2, kEtaFactorNested = 0.1;
+  static constexpr double kEtaMaxPlain = 1e-3, kEtaFactorPlain = 1e-2;
   // Grids from this many elements start each step from the step solved on a coarser grid; the
   // coarsest grid of the recursion has at least a quarter of it. The nested start halved the
   // time of the bench's hardest step from 2 040 elements on (docs/PERFORMANCE.md).
@@ -341,6 +344,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   };
 
   Residual res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
+  bool nested = false;
   if (coarse_ && res.max() > cfg_.tolerance) {
     Eigen::VectorXd F_n;
     Eigen::Vector3d w_n;
@@ -348,6 +352,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
     // motion violates only the target, while the interpolated start carries the coarse grid's
     // discretisation error into every slip, but it has the stick/slip split nearly right.
     if (nested_start(prev, target, F_n, w_n)) {
+      nested = true;
       if (twist_control) w_n[2] = w[2];
       F = F_n, w = w_n;
       res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
@@ -404,8 +409,9 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       // Inexact Newton: the linear solve need only be a little more accurate than the step, and
       // near the end no more accurate than the tolerance needs: the step's residual is about
       // res² + eta·res, so eta = 0.1 tol/res leaves it ten times below the tolerance.
-      const double eta =
-          std::clamp(0.1 * std::max(res.max(), cfg_.tolerance / res.max()), 1e-14, kEtaMax);
+      const double factor = nested ? kEtaFactorNested : kEtaFactorPlain;
+      const double eta = std::clamp(std::max(factor * res.max(), 0.1 * cfg_.tolerance / res.max()), 1e-14,
+                                    nested ? kEtaMaxNested : kEtaMaxPlain);
       rep.linear_iterations += solve_projected_cg(m, col_el, col_v, Cdiag, Gt, r1, r2, eta, y, dw);
     }
 
