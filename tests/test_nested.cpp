@@ -133,6 +133,20 @@ TEST(NestedStart, SameSeriesUnderMomentControlWithUnloading) { expect_same_serie
 
 TEST(NestedStart, SameSeriesOnTwoRegionsWithPartBlocks) { expect_same_series(kTwoRegions, 8000); }
 
+// Under twist control an unloading step of 3e-5 rad puts every element of this contact in
+// reverse slip at the plain start; the solver starts from the elastic predictor there, and
+// without it the step stalled at the iteration limit (the driver had to bisect it).
+TEST(NestedStart, TwistReversalOnTwoRegions) {
+  std::string yaml = kTwoRegions;
+  const auto from = yaml.find("  control: moment"), to = yaml.find("solver:");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  yaml.replace(from, to - from,
+               "  control: twist\n  segments:\n    - ramp: {to: 4.0e-5, steps: 1}\n"
+               "    - ramp: {to: -2.0e-5, steps: 2}\n");
+  expect_same_series(yaml.c_str(), 8000);
+}
+
 TEST(NestedStart, SameSeriesUnderTwistControl) {
   std::string yaml = kSpheres;
   const auto from = yaml.find("  control: moment"), to = yaml.find("solver:");

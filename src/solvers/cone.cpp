@@ -362,6 +362,11 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   }
   int it = 0;
   for (; res.max() > cfg_.tolerance && it < cfg_.max_iterations; ++it) {
+    // Under twist control the plain start's slip is the whole rigid increment, which puts every
+    // element outside its circle on reversal; with the slip curvature λ/g then dominating the
+    // Newton matrix the iteration stalls. The first iteration is instead the elastic predictor,
+    // every element in stick (what moment control's first iteration is anyway).
+    const bool elastic_predictor = twist_control && !nested && it == 0;
     // Active set from z = F + ρ s.
     col_el.clear();
     col_v.clear();
@@ -370,7 +375,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       const Eigen::Vector2d Fk(F[2 * k], F[2 * k + 1]);
       const Eigen::Vector2d z = Fk + p_.rho * Eigen::Vector2d(s[2 * k], s[2 * k + 1]);
       const double zn = std::hypot(z.x(), z.y());  // no overflow at 1e200
-      if (zn <= p_.g[k]) {
+      if (zn <= p_.g[k] || elastic_predictor) {
         is_slip[k] = 0;
         col_el.push_back(k), col_v.emplace_back(1.0, 0.0);
         col_el.push_back(k), col_v.emplace_back(0.0, 1.0);
