@@ -37,11 +37,6 @@ class ConeSolver final : public StepSolver {
   StepReport solve(const ContactState& prev, const StepTarget& target, ContactState& next) override;
 
  private:
-  // Rigid displacement at element k of w = (translation at the centroid, L·dθ).
-  Eigen::Vector2d rigid(const Eigen::Vector3d& w, int k) const {
-    const double t = w[2] / L_;
-    return {w[0] - t * yh_[k], w[1] + t * xh_[k]};
-  }
   // (Σ F_x, Σ F_y, Σ (x̂ F_y − ŷ F_x)/L): the transpose of the rigid field.
   Eigen::Vector3d resultant(const Eigen::VectorXd& F) const {
     Eigen::Vector3d r = Eigen::Vector3d::Zero();
@@ -317,24 +312,6 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   // of the CG, and the multipliers come out zero where the symmetry says so.
   const int nw = twist_control ? 2 : 3;
 
-  Eigen::VectorXd u(2 * n_), s(2 * n_), d0(2 * n_), Ad0(2 * n_);
-  auto slips = [&](const Eigen::VectorXd& Fc, const Eigen::Vector3d& wc, Eigen::VectorXd& sc) {
-    p_.A.apply(Fc - F_old, u);
-    for (int k = 0; k < n_; ++k) {
-      const Eigen::Vector2d r = rigid(wc, k);
-      sc[2 * k] = r.x() - u[2 * k];
-      sc[2 * k + 1] = r.y() - u[2 * k + 1];
-    }
-  };
-
-  StepReport rep;
-  slips(F, w, s);
-  double phi = merit(F, s, resultant(F) - target_res, twist_control);
-  std::vector<int> col_el;
-  std::vector<Eigen::Vector2d> col_v;
-  Eigen::VectorXi is_slip(n_);
-  Eigen::VectorXd lambda(n_);
-
   auto to_origin = [&](const Eigen::Vector3d& wc) {
     RigidMotion m;
     m.twist = wc[2] / L_;
@@ -342,8 +319,20 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
     m.dy = wc[1] - m.twist * p_.centroid.x();
     return m;
   };
+  // The residual of a candidate (F, w), and its slips s (one operator product, shared by the
+  // convergence test and the merit).
+  auto evaluate = [&](const Eigen::VectorXd& Fc, const Eigen::Vector3d& wc, Eigen::VectorXd& sc) {
+    return contact_residual(p_, F_old, Fc, to_origin(wc), target, prev.motion, &sc);
+  };
 
-  Residual res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
+  StepReport rep;
+  Eigen::VectorXd s(2 * n_), d0(2 * n_), Ad0(2 * n_);
+  Residual res = evaluate(F, w, s);
+  double phi = merit(F, s, resultant(F) - target_res, twist_control);
+  std::vector<int> col_el;
+  std::vector<Eigen::Vector2d> col_v;
+  Eigen::VectorXi is_slip(n_);
+  Eigen::VectorXd lambda(n_);
   bool nested = false;
   if (coarse_ && res.max() > cfg_.tolerance) {
     Eigen::VectorXd F_n;
@@ -355,8 +344,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
       nested = true;
       if (twist_control) w_n[2] = w[2];
       F = F_n, w = w_n;
-      res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
-      slips(F, w, s);
+      res = evaluate(F, w, s);
       phi = merit(F, s, resultant(F) - target_res, twist_control);
     }
   }
@@ -443,10 +431,11 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
     Eigen::VectorXd F_try(2 * n_), s_try(2 * n_);
     Eigen::Vector3d w_try;
     double phi_try = 0.0;
+    Residual res_try;
     for (int ls = 0; ls < 12; ++ls) {
       F_try = F + alpha * (F_full - F);
       w_try = w + alpha * dw3;
-      slips(F_try, w_try, s_try);
+      res_try = evaluate(F_try, w_try, s_try);
       phi_try = merit(F_try, s_try, resultant(F_try) - target_res, twist_control);
       if (phi_try <= (1.0 - 1e-4 * alpha) * phi || !std::isfinite(phi)) break;
       alpha *= 0.5;
@@ -455,7 +444,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
     w = w_try;
     s = s_try;
     phi = phi_try;
-    res = contact_residual(p_, F_old, F, to_origin(w), target, prev.motion);
+    res = res_try;
     if (!std::isfinite(res.max())) break;
   }
 
@@ -474,8 +463,7 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   rep.increment = to_origin(w);
 
   next.F = F;
-  next.s.resize(2 * n_);
-  contact_residual(p_, F_old, F, rep.increment, target, prev.motion, &next.s);
+  next.s = s;  // the slips of the final (F, w)
   next.slip.resize(n_);
   rep.dissipation = 0.0;
   for (int k = 0; k < n_; ++k) {
