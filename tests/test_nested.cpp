@@ -115,6 +115,7 @@ TEST(Coarsen, KeepsTheLoadsAndPutsEachElementInItsBlock) {
   std::set<std::pair<int, int>> cells;
   for (int j = 0; j < c.size(); ++j) {
     EXPECT_TRUE(cells.insert({c.ix[j], c.iy[j]}).second) << "two coarse elements in one cell";
+    EXPECT_EQ(cg.element_at(c.ix[j], c.iy[j]), j);
     EXPECT_NEAR(c.x[j], c.x0 + c.ix[j] * c.h, tight * c.h * (1 + std::abs(c.ix[j])));
   }
   ASSERT_EQ(static_cast<int>(cg.parent.size()), fine.size());

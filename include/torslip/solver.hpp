@@ -119,6 +119,14 @@ std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem,
 struct CoarseGrid {
   ContactGrid grid;
   std::vector<int> parent;  // fine element k lies in coarse element parent[k]
+  // The coarse element at coarse lattice cell (ix, iy), −1 where there is none or off the lattice.
+  int element_at(int ix, int iy) const {
+    const int X = ix - ix0, Y = iy - iy0;
+    if (X < 0 || Y < 0 || X >= sx || Y >= sy) return -1;
+    return lattice[static_cast<std::size_t>(Y) * sx + X];
+  }
+  int ix0 = 0, iy0 = 0, sx = 0, sy = 0;  // the coarse elements' bounding box on the lattice
+  std::vector<int> lattice;              // row by row over that box
 };
 CoarseGrid coarsen(const ContactGrid& fine);
 

@@ -21,8 +21,10 @@ CoarseGrid coarsen(const ContactGrid& fine) {
   c.y0 = fine.y0 + 0.5 * fine.h;
   const int ix0 = floor_half(fine.ix.minCoeff()), iy0 = floor_half(fine.iy.minCoeff());
   const int sx = floor_half(fine.ix.maxCoeff()) - ix0 + 1, sy = floor_half(fine.iy.maxCoeff()) - iy0 + 1;
+  out.ix0 = ix0, out.iy0 = iy0, out.sx = sx, out.sy = sy;
   // Coarse element of each block, −1 where the block holds no fine element.
-  std::vector<int> index(static_cast<std::size_t>(sx) * sy, -1);
+  std::vector<int>& index = out.lattice;
+  index.assign(static_cast<std::size_t>(sx) * sy, -1);
   out.parent.resize(n);
   std::vector<int> cix, ciy;
   for (int k = 0; k < n; ++k) {

@@ -69,8 +69,6 @@ class ConeSolver final : public StepSolver {
     std::unique_ptr<InfluenceOperator> A;
     std::unique_ptr<ContactProblem> problem;
     std::unique_ptr<StepSolver> solver;
-    std::vector<int> lattice;  // coarse element at each cell of the coarse lattice, −1 for none
-    int ix0 = 0, iy0 = 0, sx = 0, sy = 0;
   };
   void build_coarse(const Compliance& compliance);
   // The start interpolated from the coarse step: F_old plus the coarse increment of F/g, bilinear
@@ -126,50 +124,40 @@ void ConeSolver::build_coarse(const Compliance& compliance) {
   cc.tolerance = std::max(cfg_.tolerance, kCoarseTolerance);
   cc.max_iterations = std::min(cfg_.max_iterations, kCoarseMaxIterations);
   c->solver = std::make_unique<ConeSolver>(*c->problem, cc, &compliance);
-  c->ix0 = g.ix.minCoeff();
-  c->iy0 = g.iy.minCoeff();
-  c->sx = g.ix.maxCoeff() - c->ix0 + 1;
-  c->sy = g.iy.maxCoeff() - c->iy0 + 1;
-  c->lattice.assign(static_cast<std::size_t>(c->sx) * c->sy, -1);
-  for (int j = 0; j < g.size(); ++j)
-    c->lattice[static_cast<std::size_t>(g.iy[j] - c->iy0) * c->sx + (g.ix[j] - c->ix0)] = j;
   coarse_ = std::move(c);
 }
 
 bool ConeSolver::nested_start(const ContactState& prev, const StepTarget& target, Eigen::VectorXd& F,
                               Eigen::Vector3d& w) {
   const Coarse& c = *coarse_;
+  // A target the coarse contact cannot carry (its largest moment differs from this one's by the
+  // discretisation) would only cost the coarse solver its iteration limit.
+  if (target.control == Control::moment && std::abs(target.value) >= c.problem->max_moment) return false;
   const int m = c.problem->size();
   ContactState prev_c = ContactState::unloaded(m), next_c;
   for (int k = 0; k < n_; ++k) prev_c.F.segment<2>(2 * c.grid.parent[k]) += prev.F.segment<2>(2 * k);
   prev_c.motion = prev.motion;
-  // A target the coarse contact cannot carry (its largest moment differs from this one's by the
-  // discretisation) would only cost the coarse solver its iteration limit.
-  if (target.control == Control::moment && std::abs(target.value) >= c.problem->max_moment) return false;
   const StepReport rc = c.solver->solve(prev_c, target, next_c);
   if (!rc.converged) return false;
   // The coarse increment of the utilisation F/g, per coarse element.
-  Eigen::VectorXd dtau(2 * m);
+  Eigen::VectorXd dtau = next_c.F - prev_c.F;
   for (int j = 0; j < m; ++j) {
     const double gj = c.problem->g[j];
-    dtau.segment<2>(2 * j) = gj > 0.0 ? Eigen::Vector2d((next_c.F - prev_c.F).segment<2>(2 * j) / gj)
-                                      : Eigen::Vector2d::Zero();
+    dtau.segment<2>(2 * j) *= gj > 0.0 ? 1.0 / gj : 0.0;
   }
   // Fine cell i lies at coarse lattice coordinate (i − 1/2)/2: bilinear weights over the four
   // nearest coarse centres, renormalised over those that hold an element.
   const ContactGrid& fg = p_.grid;
   F = prev.F;
   for (int k = 0; k < n_; ++k) {
-    const double xi = 0.5 * (fg.ix[k] - 0.5) - c.ix0, eta = 0.5 * (fg.iy[k] - 0.5) - c.iy0;
+    const double xi = 0.5 * (fg.ix[k] - 0.5), eta = 0.5 * (fg.iy[k] - 0.5);
     const int bx = static_cast<int>(std::floor(xi)), by = static_cast<int>(std::floor(eta));
     const double fx = xi - bx, fy = eta - by;
     Eigen::Vector2d d = Eigen::Vector2d::Zero();
     double wsum = 0.0;
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) {
-        const int X = bx + a, Y = by + b;
-        if (X < 0 || Y < 0 || X >= c.sx || Y >= c.sy) continue;
-        const int j = c.lattice[static_cast<std::size_t>(Y) * c.sx + X];
+        const int j = c.grid.element_at(bx + a, by + b);
         if (j < 0) continue;
         const double wt = (a ? fx : 1.0 - fx) * (b ? fy : 1.0 - fy);
         d += wt * dtau.segment<2>(2 * j);
