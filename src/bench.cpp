@@ -236,6 +236,18 @@ StepRun run_in_child(const std::string& yaml) {
   return c;
 }
 
+// The columns both step tables open with, "| solver | operator | N | set-up | mean time per step | ",
+// or the failure across the row's seven value columns; returns whether the run succeeded.
+bool step_row_start(std::ostream& out, const char* solver, const char* op, const StepRun& r) {
+  out << "| " << solver << " | " << op << " | ";
+  if (!r.ok) {
+    out << "- | - | - | - | - | - | failed: " << r.why << " |\n";
+    return false;
+  }
+  out << r.elements << " | " << sig3(r.setup) << " | " << sig3(r.step_sum / std::max(1, r.steps)) << " | ";
+  return true;
+}
+
 void step_section(const BenchOptions& o, std::ostream& out) {
   out << "## Load steps\n\n"
          "The seed paper's spheres (configs/lubkin.yaml: steel, R = 25 mm, P = 9600 N, f = 0.1,\n"
@@ -253,13 +265,8 @@ void step_section(const BenchOptions& o, std::ostream& out) {
   const std::string one_step = "    - ramp: {to: 0.26, steps: 1}\n";
   std::vector<std::pair<double, double>> fft_pts, fft_pts_1e4, dense_pts, ring_pts;
   auto row = [&](const char* solver, const char* op, const StepRun& r) {
-    out << "| " << solver << " | " << op << " | ";
-    if (!r.ok) {
-      out << "- | - | - | - | - | - | failed: " << r.why << " |\n";
-      return;
-    }
-    out << r.elements << " | " << sig3(r.setup) << " | " << sig3(r.step_sum / std::max(1, r.steps)) << " | "
-        << r.iterations << " | " << (r.linear_iterations > 0 ? std::to_string(r.linear_iterations) : "-")
+    if (!step_row_start(out, solver, op, r)) return;
+    out << r.iterations << " | " << (r.linear_iterations > 0 ? std::to_string(r.linear_iterations) : "-")
         << " | " << sig3(r.peak_mib) << " | " << std::setprecision(6) << r.twist << " |\n";
     out.flush();
   };
@@ -305,13 +312,8 @@ void step_section(const BenchOptions& o, std::ostream& out) {
         << "| solver | operator | N | set-up (s) | mean time per step (s) | longest step (s) | total (s) | Newton iterations | peak memory (MiB) |\n"
         << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
     auto cycle_row = [&](const char* solver, const char* op, const StepRun& r) {
-      out << "| " << solver << " | " << op << " | ";
-      if (!r.ok) {
-        out << "- | - | - | - | - | - | failed: " << r.why << " |\n";
-        return;
-      }
-      out << r.elements << " | " << sig3(r.setup) << " | " << sig3(r.step_sum / std::max(1, r.steps)) << " | "
-          << sig3(r.step_max) << " | " << sig3(r.setup + r.step_sum) << " | " << r.iterations << " | "
+      if (!step_row_start(out, solver, op, r)) return;
+      out << sig3(r.step_max) << " | " << sig3(r.setup + r.step_sum) << " | " << r.iterations << " | "
           << sig3(r.peak_mib) << " |\n";
       out.flush();
     };

@@ -53,6 +53,16 @@ history:
 solver: {method: cone, operator: fft, tolerance: 1.0e-10}
 )";
 
+// The scene with its history section (from "  control:" to "solver:") replaced; an empty string
+// when the scene has no such section.
+std::string with_history(const std::string& yaml, const std::string& history) {
+  const auto from = yaml.find("  control:"), to = yaml.find("solver:");
+  if (from == std::string::npos || to == std::string::npos || to < from) return {};
+  std::string out = yaml;
+  out.replace(from, to - from, history);
+  return out;
+}
+
 struct Series {
   std::vector<ContactState> states;
   std::vector<int> iterations;
@@ -138,24 +148,18 @@ TEST(NestedStart, SameSeriesOnTwoRegionsWithPartBlocks) { expect_same_series(kTw
 // reverse slip at the plain start; the solver starts from the elastic predictor there, and
 // without it the step stalled at the iteration limit (the driver had to bisect it).
 TEST(NestedStart, TwistReversalOnTwoRegions) {
-  std::string yaml = kTwoRegions;
-  const auto from = yaml.find("  control: moment"), to = yaml.find("solver:");
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  yaml.replace(from, to - from,
-               "  control: twist\n  segments:\n    - ramp: {to: 4.0e-5, steps: 1}\n"
-               "    - ramp: {to: -2.0e-5, steps: 2}\n");
+  const std::string yaml = with_history(kTwoRegions,
+                                        "  control: twist\n  segments:\n    - ramp: {to: 4.0e-5, steps: 1}\n"
+                                        "    - ramp: {to: -2.0e-5, steps: 2}\n");
+  ASSERT_FALSE(yaml.empty());
   expect_same_series(yaml.c_str(), 8000);
 }
 
 TEST(NestedStart, SameSeriesUnderTwistControl) {
-  std::string yaml = kSpheres;
-  const auto from = yaml.find("  control: moment"), to = yaml.find("solver:");
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
   // Loading, then unloading part of the way (0.0015 rad is below the 0.0021 rad of 0.26 N*m).
-  yaml.replace(from, to - from,
-               "  control: twist\n  segments:\n    - ramp: {to: 0.0015, steps: 1}\n"
-               "    - ramp: {to: 0.0012, steps: 1}\n");
+  const std::string yaml = with_history(kSpheres,
+                                        "  control: twist\n  segments:\n    - ramp: {to: 0.0015, steps: 1}\n"
+                                        "    - ramp: {to: 0.0012, steps: 1}\n");
+  ASSERT_FALSE(yaml.empty());
   expect_same_series(yaml.c_str(), 8000);
 }
