@@ -774,7 +774,7 @@ void read_history(const Reader& r, const Node& n, HistoryConfig& history) {
 
 void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
   const Map m(r, n, "solver",
-              {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings", "nested_start"});
+              {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings", "nested_start", "preconditioner"});
   solver.mark = r.mark(n);
   if (m.has("method")) {
     solver.method = static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",
@@ -786,6 +786,9 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
         r.word(*m.get("operator"), m.path("operator"), "operator", {"auto", "dense", "fft"}));
     solver.operator_mark = r.mark(*m.get("operator"));
   }
+  if (m.has("preconditioner"))
+    solver.lattice_preconditioner =
+        r.word(*m.get("preconditioner"), m.path("preconditioner"), "preconditioner", {"auto", "diagonal"}) == 0;
   if (m.has("nested_start"))
     solver.nested_start = r.word(*m.get("nested_start"), m.path("nested_start"), "nested_start", {"auto", "off"}) == 0;
   if (m.has("rings")) {

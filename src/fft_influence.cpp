@@ -139,6 +139,63 @@ struct FftWorkspace {
   }
 };
 
+namespace {
+
+// The real spectra of a kernel written on the lattice: K_xx in the first array, K_xy in the
+// second and K_yy in yy (an even or an odd-odd real kernel has a real spectrum, so only the real
+// parts are kept). Overwrites the workspace's buffers.
+void real_spectra(const FftWorkspace& w, const std::vector<double>& yy, std::vector<double>& sxx,
+                  std::vector<double>& sxy, std::vector<double>& syy) {
+  const std::size_t nspec = w.dist / 2;
+  const double* kx = w.real(0);
+  const double* ky = w.real(1);
+  sxx.resize(nspec);
+  sxy.resize(nspec);
+  syy.resize(nspec);
+  w.forward(true);
+  for (std::size_t t = 0; t < nspec; ++t) sxx[t] = kx[2 * t], sxy[t] = ky[2 * t];
+  std::copy(yy.begin(), yy.end(), w.real(0));
+  std::memset(w.real(1), 0, w.dist * sizeof(double));
+  w.forward(true);
+  for (std::size_t t = 0; t < nspec; ++t) syy[t] = kx[2 * t];
+}
+
+// out = the lattice convolution of in with the real symbol (sxx, sxy, syy), both vectors in the
+// elements' interleaved layout, element k at lattice cell cell[k].
+void convolve(const FftWorkspace& w, const std::vector<long long>& cell, const std::vector<double>& sxx,
+              const std::vector<double>& sxy, const std::vector<double>& syy,
+              const Eigen::Ref<const Eigen::VectorXd>& in, Eigen::Ref<Eigen::VectorXd> out) {
+  double* bx = w.real(0);
+  double* by = w.real(1);
+  std::memset(w.buf, 0, 2 * w.dist * sizeof(double));
+  const int N = static_cast<int>(cell.size());
+  for (int k = 0; k < N; ++k) {
+    bx[cell[k]] = in[2 * k];
+    by[cell[k]] = in[2 * k + 1];
+  }
+  w.forward();
+  // Û = K̂ Q̂ at each frequency, K̂ real and symmetric.
+  const std::size_t nspec = sxx.size();
+  const double* kxx = sxx.data();
+  const double* kxy = sxy.data();
+  const double* kyy = syy.data();
+  for (std::size_t t = 0; t < nspec; ++t) {
+    const double xr = bx[2 * t], xi = bx[2 * t + 1];
+    const double yr = by[2 * t], yi = by[2 * t + 1];
+    bx[2 * t] = kxx[t] * xr + kxy[t] * yr;
+    bx[2 * t + 1] = kxx[t] * xi + kxy[t] * yi;
+    by[2 * t] = kxy[t] * xr + kyy[t] * yr;
+    by[2 * t + 1] = kxy[t] * xi + kyy[t] * yi;
+  }
+  w.inverse();
+  for (int k = 0; k < N; ++k) {
+    out[2 * k] = bx[cell[k]];
+    out[2 * k + 1] = by[cell[k]];
+  }
+}
+
+}  // namespace
+
 FftInfluence::FftInfluence(const ContactGrid& grid, const Compliance& c) {
   const int N = grid.size();
   cell_.resize(N);
@@ -178,22 +235,10 @@ FftInfluence::FftInfluence(const ContactGrid& grid, const Compliance& c) {
         }
       }
     }
-  // An even (xx, yy) or odd-odd (xy) real kernel has a real spectrum: keep the real parts only,
-  // with the inverse transform's 1/(mx my) folded in.
-  const std::size_t nspec = work_->dist / 2;
+  // With the inverse transform's 1/(mx my) folded in.
+  real_spectra(*work_, yy, kxx_, kxy_, kyy_);
   const double scale = 1.0 / (static_cast<double>(mx_) * my_);
-  kxx_.resize(nspec);
-  kxy_.resize(nspec);
-  kyy_.resize(nspec);
-  work_->forward(true);
-  for (std::size_t t = 0; t < nspec; ++t) {
-    kxx_[t] = kx[2 * t] * scale;
-    kxy_[t] = ky[2 * t] * scale;
-  }
-  std::copy(yy.begin(), yy.end(), kx);
-  std::memset(ky, 0, work_->dist * sizeof(double));
-  work_->forward(true);
-  for (std::size_t t = 0; t < nspec; ++t) kyy_[t] = kx[2 * t] * scale;
+  for (std::size_t t = 0; t < kxx_.size(); ++t) kxx_[t] *= scale, kxy_[t] *= scale, kyy_[t] *= scale;
 }
 
 FftInfluence::~FftInfluence() = default;
@@ -217,33 +262,78 @@ void FftInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q,
   if (q.size() != size() || u.size() != size())
     throw std::invalid_argument("FftInfluence::apply: vector sizes do not match the operator");
   if (cell_.empty()) return;
-  double* bx = work_->buf;
-  double* by = work_->buf + work_->dist;
+  convolve(*work_, cell_, kxx_, kxy_, kyy_, q, u);
+}
+
+LatticeInverse::LatticeInverse(const ContactGrid& grid, const Compliance& c) {
+  const int N = grid.size();
+  cell_.resize(N);
+  if (N == 0) return;
+  const int ix0 = grid.ix.minCoeff(), iy0 = grid.iy.minCoeff();
+  const int sx = grid.ix.maxCoeff() - ix0 + 1;
+  const int sy = grid.iy.maxCoeff() - iy0 + 1;
+  mx_ = smooth_size(sx + lattice_inverse_margin);
+  my_ = smooth_size(sy + lattice_inverse_margin);
+  work_ = std::make_unique<FftWorkspace>(mx_, my_, sy);
+  const int row = 2 * (mx_ / 2 + 1);
+  for (int k = 0; k < N; ++k)
+    cell_[k] = static_cast<long long>(grid.iy[k] - iy0) * row + (grid.ix[k] - ix0);
+
+  // The kernel at every offset of the periodic lattice, each cell taking its nearest image
+  // (−M/2 < d ≤ M/2). The odd xy entry is set to zero on the offsets M/2, whose two images
+  // would give it both signs; the blocks are computed once per |di|, |dj|.
+  double* kx = work_->buf;
+  double* ky = work_->buf + work_->dist;
   std::memset(work_->buf, 0, 2 * work_->dist * sizeof(double));
-  const int N = static_cast<int>(cell_.size());
-  for (int k = 0; k < N; ++k) {
-    bx[cell_[k]] = q[2 * k];
-    by[cell_[k]] = q[2 * k + 1];
-  }
-  work_->forward();
-  // Û = K̂ Q̂ at each frequency, K̂ real and symmetric.
-  const std::size_t nspec = kxx_.size();
-  const double* kxx = kxx_.data();
-  const double* kxy = kxy_.data();
-  const double* kyy = kyy_.data();
+  std::vector<double> yy(work_->dist, 0.0);
+  for (int j = 0; j <= my_ / 2; ++j)
+    for (int i = 0; i <= mx_ / 2; ++i) {
+      const Eigen::Matrix2d B = influence_block(c, i * grid.h, j * grid.h, grid.h);
+      const bool nyquist = 2 * i == mx_ || 2 * j == my_;
+      for (int sj : {1, -1}) {
+        if ((j == 0 || 2 * j == my_) && sj < 0) continue;
+        for (int si : {1, -1}) {
+          if ((i == 0 || 2 * i == mx_) && si < 0) continue;
+          const int pi = si > 0 ? i : mx_ - i, pj = sj > 0 ? j : my_ - j;
+          const std::size_t t = static_cast<std::size_t>(pj) * row + pi;
+          kx[t] = B(0, 0);
+          ky[t] = nyquist ? 0.0 : ((si < 0) != (sj < 0) ? -B(0, 1) : B(0, 1));
+          yy[t] = B(1, 1);
+        }
+      }
+    }
+  std::vector<double> sxx, sxy, syy;
+  real_spectra(*work_, yy, sxx, sxy, syy);
+  const std::size_t nspec = sxx.size();
+  // Invert the 2×2 symbol at each frequency. The half-space kernel is positive definite, and so
+  // is its symbol on the lattice; a frequency where rounding says otherwise would break CG.
+  const double scale = 1.0 / (static_cast<double>(mx_) * my_);
+  ixx_.resize(nspec);
+  ixy_.resize(nspec);
+  iyy_.resize(nspec);
   for (std::size_t t = 0; t < nspec; ++t) {
-    const double xr = bx[2 * t], xi = bx[2 * t + 1];
-    const double yr = by[2 * t], yi = by[2 * t + 1];
-    bx[2 * t] = kxx[t] * xr + kxy[t] * yr;
-    bx[2 * t + 1] = kxx[t] * xi + kxy[t] * yi;
-    by[2 * t] = kxy[t] * xr + kyy[t] * yr;
-    by[2 * t + 1] = kxy[t] * xi + kyy[t] * yi;
+    const double det = sxx[t] * syy[t] - sxy[t] * sxy[t];
+    if (!(sxx[t] > 0.0 && det > 0.0))
+      throw std::runtime_error("LatticeInverse: the periodic influence symbol is not positive definite");
+    ixx_[t] = syy[t] / det * scale;
+    iyy_[t] = sxx[t] / det * scale;
+    ixy_[t] = -sxy[t] / det * scale;
   }
-  work_->inverse();
-  for (int k = 0; k < N; ++k) {
-    u[2 * k] = bx[cell_[k]];
-    u[2 * k + 1] = by[cell_[k]];
-  }
+}
+
+LatticeInverse::~LatticeInverse() = default;
+
+std::size_t LatticeInverse::buffer_bytes() const {
+  const std::size_t spectra = (ixx_.size() + ixy_.size() + iyy_.size()) * sizeof(double);
+  const std::size_t buffers = work_ ? 2 * work_->dist * sizeof(double) : 0;
+  return spectra + buffers + cell_.size() * sizeof(long long);
+}
+
+void LatticeInverse::apply(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> q) const {
+  if (u.size() != size() || q.size() != size())
+    throw std::invalid_argument("LatticeInverse::apply: vector sizes do not match the operator");
+  if (cell_.empty()) return;
+  convolve(*work_, cell_, ixx_, ixy_, iyy_, u, q);
 }
 
 std::unique_ptr<InfluenceOperator> make_influence(const ContactGrid& grid, const Compliance& c,

@@ -1,5 +1,7 @@
 // torslip: the command line. Wires the scene file, the driver and the exit status together.
 #include <CLI/CLI.hpp>
+#include <malloc.h>
+
 #include <csignal>
 #include <iostream>
 #include <sstream>
@@ -20,6 +22,12 @@ extern "C" void on_signal(int) { g_stop = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A step on a large grid allocates and frees vectors of tens of MiB every Newton iteration.
+  // glibc would map each one afresh (and return freed heap to the system), so every iteration
+  // paid its page faults again: on 10⁶ elements a third of the step's wall time. Keep such
+  // blocks in the heap and the heap's top in the process.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"torslip: frictional contact of two elastic bodies under a twisting moment"};
   app.set_version_flag("--version", std::string("torslip ") + TORSLIP_VERSION);
   app.require_subcommand(1);

@@ -111,6 +111,7 @@ struct SolverConfig {
   int max_iterations = 100;    // per (sub-)step
   int max_bisections = 10;     // a failing step is split at most this many times (2^10 sub-steps)
   int rings = 0;               // rings across the radius on the axisymmetric path; 0: default_rings
+  bool lattice_preconditioner = true;  // key preconditioner (auto | diagonal): cone's CG with FFT products
   bool nested_start = true;    // key nested_start (auto | off): cone starts large FFT steps from a coarser grid
   Mark mark;
   Mark method_mark, operator_mark, rings_mark;  // where those keys' values are (line 0 when left out)

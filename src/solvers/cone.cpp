@@ -30,6 +30,8 @@ class ConeSolver final : public StepSolver {
     yh_ = p.grid.y.array() - p.centroid.y();
     L_ = p.radius;
     if (compliance && c.nested_start && !p.A.dense() && n_ >= kNestedMin) build_coarse(*compliance);
+    if (compliance && c.lattice_preconditioner && !p.A.dense() && n_ > 1)
+      inverse_ = std::make_unique<LatticeInverse>(p.grid, *compliance);
   }
   std::string name() const override { return "cone"; }
   bool incremental() const override { return true; }
@@ -80,6 +82,8 @@ class ConeSolver final : public StepSolver {
   const ContactProblem& p_;
   SolverConfig cfg_;
   std::unique_ptr<Coarse> coarse_;
+  // The approximate inverse that preconditions CG (FFT products only), else the diagonal of K.
+  std::unique_ptr<LatticeInverse> inverse_;
   int n_;
   Eigen::ArrayXd xh_, yh_;
   // Direct solve of the reduced Newton system from the assembled matrix.
@@ -112,6 +116,11 @@ class ConeSolver final : public StepSolver {
   // discretisation error is larger, and a start is not worth a long search.
   static constexpr double kCoarseTolerance = 1e-5;
   static constexpr int kCoarseMaxIterations = 30;
+  // Slip unknowns with a curvature up to this multiple of their compliance go through the lattice
+  // inverse, the rest take the diagonal. Chosen on a model of the Newton matrix (a stick disc in a
+  // slip annulus, curvature from 1 to 10⁴ times the compliance, 32 to 512 elements across):
+  // 3 needed the fewest CG iterations of 0, 1, 3, 10 and ∞ (docs/THEORY.md, "Preconditioner").
+  static constexpr double kSlipInLattice = 3.0;
 };
 
 void ConeSolver::build_coarse(const Compliance& compliance) {
@@ -226,19 +235,54 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
                                    Eigen::VectorXd& dw) {
   // min ½ yᵀKy − r1ᵀy subject to Gᵀy = r2 (G = Gt here) by projected preconditioned CG (Gould,
   // Hribar and Nocedal): the preconditioned residual is g = Π M⁻¹ r with the M-orthogonal projector
-  // onto the null space of Gᵀ, Π M⁻¹ = M⁻¹ − M⁻¹G (GᵀM⁻¹G)⁻¹ GᵀM⁻¹. M is the diagonal of K: the
-  // curvature λ_k/g_k of slip elements grows without bound where g_k → 0 at a contact edge, and
-  // the diagonal takes that spread out of the condition number. The multipliers are
+  // onto the null space of Gᵀ, Π M⁻¹ = M⁻¹ − M⁻¹G (GᵀM⁻¹G)⁻¹ GᵀM⁻¹. The multipliers are
   // dw = (GᵀM⁻¹G)⁻¹ GᵀM⁻¹ (K y − r1).
-  Eigen::VectorXd Minv(m);
+  //
+  // M⁻¹ (docs/THEORY.md, "Preconditioner"): with the lattice inverse Ã⁻¹ of A, M⁻¹ = W PᵀÃ⁻¹P W
+  // over the stick unknowns and the slip ones whose curvature C_i is at most kSlipInLattice times
+  // their own compliance a_i = v_iᵀA_kk v_i, scaled by W_i = sqrt(a_i/(a_i + C_i)) so that the
+  // curvature is felt; the other slip unknowns, where C dominates (it grows without bound as
+  // g_k → 0 at a contact edge), take the diagonal 1/(a_i + C_i). Without the lattice inverse M is
+  // the diagonal of K throughout, whose CG iterations grow like the square root of the elements
+  // across (A behaves like 1/|k|).
+  Eigen::VectorXd Minv(m), weight = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < m; ++i) {
     const Eigen::Matrix2d S = p_.A.self_block(col_el[i]);
-    Minv[i] = 1.0 / (col_v[i].dot(S * col_v[i]) + Cdiag[i]);
+    const double a = col_v[i].dot(S * col_v[i]);
+    Minv[i] = 1.0 / (a + Cdiag[i]);
+    if (inverse_ && Cdiag[i] <= kSlipInLattice * a) weight[i] = std::sqrt(a * Minv[i]);
   }
-  const Eigen::MatrixXd MG = Minv.asDiagonal() * Gt;
+  Eigen::VectorXd lu, lq;
+  if (inverse_) lu.resize(2 * n_), lq.resize(2 * n_);
+  auto apply_Minv = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    z.resize(r.size());
+    if (!inverse_) {
+      z = Minv.cwiseProduct(r);
+      return;
+    }
+    lu.setZero();
+    for (int j = 0; j < m; ++j)
+      if (weight[j] > 0.0) lu.segment<2>(2 * col_el[j]) += (weight[j] * r[j]) * col_v[j];
+    inverse_->apply(lu, lq);
+    for (int j = 0; j < m; ++j)
+      z[j] = weight[j] > 0.0 ? weight[j] * col_v[j].dot(lq.segment<2>(2 * col_el[j])) : Minv[j] * r[j];
+  };
+  Eigen::MatrixXd MG(m, Gt.cols());
+  {
+    Eigen::VectorXd col, z;
+    for (int c = 0; c < Gt.cols(); ++c) {
+      col = Gt.col(c);
+      apply_Minv(col, z);
+      MG.col(c) = z;
+    }
+  }
   const Eigen::LDLT<Eigen::MatrixXd> gram(Gt.transpose() * MG);
+  Eigen::VectorXd z_pre;
   auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& g) {
-    g = Minv.cwiseProduct(r) - MG * gram.solve(MG.transpose() * r);
+    apply_Minv(r, z_pre);
+    const Eigen::VectorXd c = gram.solve(Gt.transpose() * z_pre);
+    g = z_pre;
+    g.noalias() -= MG * c;  // no temporary of the size of the system
   };
   Eigen::VectorXd dF(2 * n_), AdF(2 * n_);
   auto applyK = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
