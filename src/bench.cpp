@@ -258,8 +258,11 @@ void step_section(const BenchOptions& o, std::ostream& out) {
          "the grid, operator and FFTW planning, is apart). N: elements (rings for axisym). From\n"
          "2 000 elements cone starts each step from the step solved on a grid twice as coarse\n"
          "(recursively); its Newton and CG iterations are those of the finest grid (CG: the\n"
-         "conjugate-gradient iterations of the FFT path, one operator product each), and the\n"
-         "rows with the nested start off (solver.nested_start: off) start from the previous state.\n\n"
+         "conjugate-gradient iterations of the FFT path, each one operator product and one\n"
+         "product with the lattice inverse that preconditions it). The rows with the nested start\n"
+         "off (solver.nested_start: off) start from the previous state; those with the diagonal\n"
+         "preconditioner (solver.preconditioner: diagonal) precondition CG by the diagonal of\n"
+         "the Newton matrix instead, one operator product per iteration.\n\n"
          "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | CG iterations | peak memory (MiB) | twist (rad) |\n"
          "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   const std::string one_step = "    - ramp: {to: 0.26, steps: 1}\n";
@@ -280,9 +283,12 @@ void step_section(const BenchOptions& o, std::ostream& out) {
     }
     const StepRun f = run_in_child(sphere_scene(grid, "{method: cone, operator: fft}", one_step));
     row("cone", "fft", f);
-    if (std::find(o.step_plain_sizes.begin(), o.step_plain_sizes.end(), target) != o.step_plain_sizes.end())
+    if (std::find(o.step_plain_sizes.begin(), o.step_plain_sizes.end(), target) != o.step_plain_sizes.end()) {
       row("cone, nested start off", "fft",
           run_in_child(sphere_scene(grid, "{method: cone, operator: fft, nested_start: off}", one_step)));
+      row("cone, diagonal preconditioner", "fft",
+          run_in_child(sphere_scene(grid, "{method: cone, operator: fft, preconditioner: diagonal}", one_step)));
+    }
     if (f.ok) {
       fft_pts.emplace_back(f.elements, f.step_sum);
       if (f.elements >= 9000) fft_pts_1e4.emplace_back(f.elements, f.step_sum);

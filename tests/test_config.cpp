@@ -292,6 +292,16 @@ TEST_F(Config, NestedStartIsOnUnlessTurnedOff) {
                "solver.nested_start", "auto");
 }
 
+TEST_F(Config, LatticePreconditionerIsOnUnlessTurnedOff) {
+  EXPECT_TRUE(parse(kHertzScene).solver.lattice_preconditioner);
+  const std::string on = replace(kHertzScene, "method: auto,", "method: auto, preconditioner: auto,");
+  EXPECT_TRUE(parse(on).solver.lattice_preconditioner);
+  const std::string off = replace(kHertzScene, "method: auto,", "method: auto, preconditioner: diagonal,");
+  EXPECT_FALSE(parse(off).solver.lattice_preconditioner);
+  expect_error(replace(kHertzScene, "method: auto,", "method: auto, preconditioner: jacobi,"), "scene.yaml:17:40",
+               "solver.preconditioner", "diagonal");
+}
+
 // The cases the brief lists, each with its exact place.
 
 TEST_F(Config, MisspeltKey) {

@@ -154,6 +154,29 @@ TEST(FftInfluence, IsSymmetric) {
   }
 }
 
+TEST(LatticeInverse, IsSymmetricAndPositiveDefinite) {
+  // What conjugate gradients need of a preconditioner: the inverse of a real, even and positive
+  // symbol is a symmetric positive definite convolution, and so is its restriction.
+  const Compliance c = steel_pair();
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (const Case& cs : cases()) {
+    SCOPED_TRACE(cs.name);
+    const int N = cs.grid.size();
+    const LatticeInverse L(cs.grid, c);
+    EXPECT_GE(L.fft_nx(), cs.grid.ix.maxCoeff() - cs.grid.ix.minCoeff() + 1 + lattice_inverse_margin);
+    for (int trial = 0; trial < 3; ++trial) {
+      Eigen::VectorXd x(2 * N), y(2 * N), Lx(2 * N), Ly(2 * N);
+      for (int i = 0; i < 2 * N; ++i) x[i] = normal(rng), y[i] = normal(rng);
+      L.apply(x, Lx);
+      L.apply(y, Ly);
+      const double xLy = x.dot(Ly), yLx = y.dot(Lx);
+      EXPECT_LE(std::abs(xLy - yLx), 1e-12 * std::sqrt(x.dot(Lx) * y.dot(Ly))) << xLy << " " << yLx;
+      EXPECT_GT(x.dot(Lx), 0.0);
+    }
+  }
+}
+
 TEST(FftInfluence, SelfBlockIsTheOffsetZeroBlock) {
   const Compliance c = steel_pair();
   const ContactGrid g = build_grid({circle(0, 0, 1e-3)}, across(12), 0.1);
