@@ -118,10 +118,10 @@ class ConeSolver final : public StepSolver {
   static constexpr int kCoarseMaxIterations = 30;
   // Slip unknowns with a curvature up to this multiple of their compliance go through the lattice
   // inverse, the rest take the diagonal. Of 0, 1, 3, 10, 100 and ∞, 3 needed the fewest CG
-  // iterations both on a model of the Newton matrix (a stick disc in a slip annulus, curvature
-  // 1 to 10⁴ times the compliance, 32 to 512 elements across) and on the spheres' first step at
-  // 128 across with the plain start (72, 51, 44, 48, 59 and 64 iterations; the test
-  // ConePaths.LatticePreconditionerKeepsCgIterationsFromGrowing).
+  // iterations on a model of the Newton matrix (a stick disc in a slip annulus, curvature 1 to
+  // 10⁴ times the compliance, 32 to 512 elements across) and on the spheres' first step at 128
+  // across from the plain start (44 iterations, against 48 to 72 for the others and 193 with the
+  // diagonal throughout).
   static constexpr double kSlipInLattice = 3.0;
 };
 
