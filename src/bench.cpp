@@ -332,6 +332,63 @@ void step_section(const BenchOptions& o, std::ostream& out) {
 
 }  // namespace
 
+// CG iterations for A q = b on a circle in full stick (b = A q* for a random q*), preconditioned
+// by the diagonal of A and by the lattice inverse: the model of docs/THEORY.md, "Preconditioner".
+int cg_iterations(const InfluenceOperator& A, const LatticeInverse* L, const Eigen::VectorXd& b, double tol) {
+  const int n = A.size();
+  const Eigen::Matrix2d S = A.self_block(0);
+  auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    if (L) {
+      L->apply(r, z);
+      return;
+    }
+    for (int i = 0; i < n; ++i) z[i] = r[i] / S(i % 2, i % 2);
+  };
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = -b, z(n), d, q(n);
+  precondition(r, z);
+  double rz = r.dot(z);
+  const double rz0 = rz;
+  d = -z;
+  int it = 0;
+  for (; it < 10 * n && rz > tol * tol * rz0; ++it) {
+    A.apply(d, q);
+    const double alpha = rz / d.dot(q);
+    x += alpha * d;
+    r += alpha * q;
+    precondition(r, z);
+    const double rz_new = r.dot(z);
+    d = -z + (rz_new / rz) * d;
+    rz = rz_new;
+  }
+  return it;
+}
+
+void preconditioner_section(const BenchOptions& o, const Compliance& c, std::ostream& out) {
+  out << "\n### Preconditioner\n\n"
+         "Conjugate gradients for A q = b on the circular contact in full stick, b = A q* for a\n"
+         "random q*, to a preconditioned residual 1e-6 of the first: preconditioned by the diagonal\n"
+         "of A, and by the lattice inverse (the inverse of A's periodic extension on a lattice 8\n"
+         "cells larger than the contact, docs/THEORY.md, \"Preconditioner\"), with the thread CPU\n"
+         "time of one product of each (transforms on one thread).\n\n"
+         "| N | elements across | CG, diagonal | CG, lattice inverse | A apply (ms) | lattice inverse apply (ms) |\n"
+         "|---:|---:|---:|---:|---:|---:|\n";
+  for (int target : o.precond_sizes) {
+    const ContactGrid g = bench_circle_grid(target);
+    const FftInfluence A(g, c);
+    const LatticeInverse L(g, c);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> normal;
+    Eigen::VectorXd qs(A.size()), b(A.size()), z(A.size());
+    for (double& v : qs) v = normal(rng);
+    A.apply(qs, b);
+    const int diag = cg_iterations(A, nullptr, b, 1e-6), lat = cg_iterations(A, &L, b, 1e-6);
+    const double tl = time_per_call([&] { L.apply(b, z); }, o.repeats, o.min_batch_seconds);
+    out << "| " << g.size() << " | " << g.nx << " | " << diag << " | " << lat << " | " << sig3(1e3 * time_apply(A, o))
+        << " | " << sig3(1e3 * tl) << " |\n";
+    out.flush();
+  }
+}
+
 int run_bench(const BenchOptions& o, std::ostream& out) {
   const auto wall0 = std::chrono::steady_clock::now();
   const Compliance c = bench_compliance();
@@ -396,6 +453,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
   slope("dense", dense_pts);
   slope("FFT", fft_pts);
   out << "\n";
+  if (!o.precond_sizes.empty()) preconditioner_section(o, c, out);
 
   if (!extras.empty()) {
     out << "\n### Further measurements\n\n"

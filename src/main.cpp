@@ -24,9 +24,9 @@ extern "C" void on_signal(int) { g_stop = 1; }
 int main(int argc, char** argv) {
   // A step on a large grid allocates and frees vectors of tens of MiB every Newton iteration.
   // glibc would map each one afresh (and return freed heap to the system), so every iteration
-  // paid its page faults again: on 10⁶ elements a third of the step's wall time. Keep such
-  // blocks in the heap and the heap's top in the process.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  // paid its page faults again: on 10⁶ elements a third of the step's wall time. Take every
+  // block from the heap and keep the heap's top in the process.
+  mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"torslip: frictional contact of two elastic bodies under a twisting moment"};
   app.set_version_flag("--version", std::string("torslip ") + TORSLIP_VERSION);

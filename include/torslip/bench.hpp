@@ -38,6 +38,8 @@ struct BenchOptions {
   // the clock's resolution.
   double min_batch_seconds = 0.02;
   std::vector<BenchRow> extra;  // the extension point, see BenchMeasure
+  // CG on A q = b over a circle in full stick, diagonal against lattice-inverse preconditioner.
+  std::vector<int> precond_sizes = {1000, 4000, 16000, 64000, 256000};
   // FFT applies on one thread against every hardware thread (lattices from fft_thread_min_cells).
   std::vector<int> thread_sizes = {100000, 200000, 500000, 1000000};
 

@@ -324,10 +324,11 @@ int ConeSolver::solve_projected_cg(int m, const std::vector<int>& col_el,
     if (rg < 0.5 * best) best = rg, best_it = it;
   }
   // Rounding in g leaves y slightly off the constraints; put it back (the equilibrium residual
-  // is part of the convergence test, to 1e-10 of Σ g).
+  // is part of the convergence test, to 1e-10 of Σ g). The multipliers come from the recurred
+  // residual r = Ky − r1: the correction to y is at rounding level, and its K product would cost
+  // one more operator product per solve.
   y += MG * gram.solve(r2 - Gt.transpose() * y);
-  applyK(y, Ky);
-  dw = gram.solve(MG.transpose() * (Ky - r1));
+  dw = gram.solve(MG.transpose() * r);
   return it;
 }
 
