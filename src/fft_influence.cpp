@@ -53,11 +53,14 @@ int transform_threads(int mx, int my) {
   return static_cast<long long>(mx) * my >= fft_thread_min_cells ? n : 1;
 }
 
-// Smallest even n >= m whose only prime factors are 2, 3, 5, 7: the sizes FFTW is fastest for.
+// Smallest even n >= m whose only prime factors are 2, 3 and 5, the sizes FFTW is fastest for.
+// A factor 7 is allowed by FFTW but cost more here: on the 10⁶-element bench circle one apply
+// (two threads, wall clock) took 75–84 ms on the 2268² lattice (2² 3⁴ 7) and 46–52 ms on 2304²
+// (2⁸ 3²), 3 % more cells; on 50 360 elements 2.6 ms on 504² and 2.3 ms on 512².
 int smooth_size(int m) {
   for (int n = std::max(2, m + (m & 1));; n += 2) {
     int r = n;
-    for (int p : {2, 3, 5, 7})
+    for (int p : {2, 3, 5})
       while (r % p == 0) r /= p;
     if (r == 1) return n;
   }

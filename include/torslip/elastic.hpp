@@ -63,7 +63,7 @@ struct FftWorkspace;  // FFTW plans and transform buffers (src/fft_influence.cpp
 // u = A q as a zero-padded 2D convolution over the elements' lattice: A depends only on the
 // lattice offset between two elements, so A q is the kernel convolved with q scattered onto the
 // lattice. One apply is 2 forward r2c transforms, a pointwise 2×2 product with the kernel's
-// spectrum and 2 inverse c2r transforms on an Mx × My lattice, M the smallest even 2-3-5-7-smooth
+// spectrum and 2 inverse c2r transforms on an Mx × My lattice, M the smallest even 2-3-5-smooth
 // size >= 2s − 1 (s: the elements' bounding box on the lattice), so that the offsets
 // −(s−1)..(s−1) do not wrap onto each other. Each 2D transform is a row pass and a column pass,
 // the row passes only over the rows that hold elements. Memory and time scale with the lattice,

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "torslip/solver.hpp"
 
@@ -30,8 +31,15 @@ class ConeSolver final : public StepSolver {
     yh_ = p.grid.y.array() - p.centroid.y();
     L_ = p.radius;
     if (compliance && c.nested_start && !p.A.dense() && n_ >= kNestedMin) build_coarse(*compliance);
-    if (compliance && c.lattice_preconditioner && !p.A.dense() && n_ > 1)
-      inverse_ = std::make_unique<LatticeInverse>(p.grid, *compliance);
+    if (compliance && c.lattice_preconditioner && !p.A.dense() && n_ > 1) {
+      // A lattice whose periodic symbol rounding left indefinite keeps the diagonal (CG needs a
+      // positive definite preconditioner); none of the grids tried has one.
+      try {
+        inverse_ = std::make_unique<LatticeInverse>(p.grid, *compliance);
+      } catch (const std::runtime_error&) {
+        inverse_.reset();
+      }
+    }
   }
   std::string name() const override { return "cone"; }
   bool incremental() const override { return true; }
