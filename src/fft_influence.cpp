@@ -197,47 +197,74 @@ void convolve(const FftWorkspace& w, const std::vector<long long>& cell, const s
   }
 }
 
-}  // namespace
+// The elements' bounding box on the lattice: its first cell and its size.
+struct Box {
+  int ix0 = 0, iy0 = 0, sx = 0, sy = 0;
+};
+Box bounding_box(const ContactGrid& grid) {
+  Box b;
+  b.ix0 = grid.ix.minCoeff();
+  b.iy0 = grid.iy.minCoeff();
+  b.sx = grid.ix.maxCoeff() - b.ix0 + 1;
+  b.sy = grid.iy.maxCoeff() - b.iy0 + 1;
+  return b;
+}
 
-FftInfluence::FftInfluence(const ContactGrid& grid, const Compliance& c) {
-  const int N = grid.size();
-  cell_.resize(N);
-  if (N == 0) return;
-  // The elements' bounding box on the lattice; offsets within it are -(s-1)..(s-1), so a
-  // period of 2s - 1 or more keeps every pair's offset from wrapping onto another.
-  const int ix0 = grid.ix.minCoeff(), iy0 = grid.iy.minCoeff();
-  const int sx = grid.ix.maxCoeff() - ix0 + 1;
-  const int sy = grid.iy.maxCoeff() - iy0 + 1;
-  mx_ = smooth_size(2 * sx - 1);
-  my_ = smooth_size(2 * sy - 1);
-  work_ = std::make_unique<FftWorkspace>(mx_, my_, sy);
+// Element k's index in a transform array of w's layout, the box's first cell at (0, 0).
+std::vector<long long> cell_indices(const ContactGrid& grid, const Box& b, const FftWorkspace& w) {
+  const int row = 2 * (w.mx / 2 + 1);
+  std::vector<long long> cell(grid.size());
+  for (int k = 0; k < grid.size(); ++k)
+    cell[k] = static_cast<long long>(grid.iy[k] - b.iy0) * row + (grid.ix[k] - b.ix0);
+  return cell;
+}
 
-  const int row = 2 * (mx_ / 2 + 1);
-  for (int k = 0; k < N; ++k)
-    cell_[k] = static_cast<long long>(grid.iy[k] - iy0) * row + (grid.ix[k] - ix0);
-
-  // Kernel on the periodic lattice: offset (di, dj) at ((di mod mx), (dj mod my)). The blocks
-  // are those DenseInfluence uses: one per |di|, |dj|, the xy entry odd in each offset.
-  double* kx = work_->buf;
-  double* ky = work_->buf + work_->dist;
-  std::memset(work_->buf, 0, 2 * work_->dist * sizeof(double));
-  std::vector<double> yy(work_->dist, 0.0);
-  for (int j = 0; j < sy; ++j)
-    for (int i = 0; i < sx; ++i) {
-      const Eigen::Matrix2d B = influence_block(c, i * grid.h, j * grid.h, grid.h);
-      if (i == 0 && j == 0) self_ = B;
+// Writes the kernel onto the periodic lattice for the offsets |di| < ni, |dj| < nj, offset
+// (di, dj) at ((di mod mx), (dj mod my)): K_xx in the workspace's first array, K_xy in its second,
+// K_yy in yy (all else zero). The blocks are those DenseInfluence uses, one per |di|, |dj|, the xy
+// entry odd in each offset; an offset of half the period has one image for both signs, where the
+// odd entry is set to zero. Returns the offset-zero block.
+Eigen::Matrix2d place_kernel(const FftWorkspace& w, const Compliance& c, double h, int ni, int nj,
+                             std::vector<double>& yy) {
+  const int row = 2 * (w.mx / 2 + 1);
+  double* kx = w.real(0);
+  double* ky = w.real(1);
+  std::memset(w.buf, 0, 2 * w.dist * sizeof(double));
+  yy.assign(w.dist, 0.0);
+  Eigen::Matrix2d self = Eigen::Matrix2d::Zero();
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const Eigen::Matrix2d B = influence_block(c, i * h, j * h, h);
+      if (i == 0 && j == 0) self = B;
+      const bool half_x = 2 * i == w.mx, half_y = 2 * j == w.my;
       for (int sj : {1, -1}) {
-        if (j == 0 && sj < 0) continue;
+        if ((j == 0 || half_y) && sj < 0) continue;
         for (int si : {1, -1}) {
-          if (i == 0 && si < 0) continue;
-          const int pi = si > 0 ? i : mx_ - i, pj = sj > 0 ? j : my_ - j;
+          if ((i == 0 || half_x) && si < 0) continue;
+          const int pi = si > 0 ? i : w.mx - i, pj = sj > 0 ? j : w.my - j;
           const std::size_t t = static_cast<std::size_t>(pj) * row + pi;
           kx[t] = B(0, 0);
-          ky[t] = (si < 0) != (sj < 0) ? -B(0, 1) : B(0, 1);
+          ky[t] = half_x || half_y ? 0.0 : ((si < 0) != (sj < 0) ? -B(0, 1) : B(0, 1));
           yy[t] = B(1, 1);
         }
       }
     }
+  return self;
+}
+
+}  // namespace
+
+FftInfluence::FftInfluence(const ContactGrid& grid, const Compliance& c) {
+  if (grid.size() == 0) return;
+  // Offsets within the bounding box are -(s-1)..(s-1), so a period of 2s - 1 or more keeps
+  // every pair's offset from wrapping onto another.
+  const Box b = bounding_box(grid);
+  mx_ = smooth_size(2 * b.sx - 1);
+  my_ = smooth_size(2 * b.sy - 1);
+  work_ = std::make_unique<FftWorkspace>(mx_, my_, b.sy);
+  cell_ = cell_indices(grid, b, *work_);
+  std::vector<double> yy;
+  self_ = place_kernel(*work_, c, grid.h, b.sx, b.sy, yy);
   // With the inverse transform's 1/(mx my) folded in.
   real_spectra(*work_, yy, kxx_, kxy_, kyy_);
   const double scale = 1.0 / (static_cast<double>(mx_) * my_);
@@ -269,42 +296,16 @@ void FftInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q,
 }
 
 LatticeInverse::LatticeInverse(const ContactGrid& grid, const Compliance& c) {
-  const int N = grid.size();
-  cell_.resize(N);
-  if (N == 0) return;
-  const int ix0 = grid.ix.minCoeff(), iy0 = grid.iy.minCoeff();
-  const int sx = grid.ix.maxCoeff() - ix0 + 1;
-  const int sy = grid.iy.maxCoeff() - iy0 + 1;
-  mx_ = smooth_size(sx + lattice_inverse_margin);
-  my_ = smooth_size(sy + lattice_inverse_margin);
-  work_ = std::make_unique<FftWorkspace>(mx_, my_, sy);
-  const int row = 2 * (mx_ / 2 + 1);
-  for (int k = 0; k < N; ++k)
-    cell_[k] = static_cast<long long>(grid.iy[k] - iy0) * row + (grid.ix[k] - ix0);
-
+  if (grid.size() == 0) return;
+  const Box b = bounding_box(grid);
+  mx_ = smooth_size(b.sx + lattice_inverse_margin);
+  my_ = smooth_size(b.sy + lattice_inverse_margin);
+  work_ = std::make_unique<FftWorkspace>(mx_, my_, b.sy);
+  cell_ = cell_indices(grid, b, *work_);
   // The kernel at every offset of the periodic lattice, each cell taking its nearest image
-  // (−M/2 < d ≤ M/2). The odd xy entry is set to zero on the offsets M/2, whose two images
-  // would give it both signs; the blocks are computed once per |di|, |dj|.
-  double* kx = work_->buf;
-  double* ky = work_->buf + work_->dist;
-  std::memset(work_->buf, 0, 2 * work_->dist * sizeof(double));
-  std::vector<double> yy(work_->dist, 0.0);
-  for (int j = 0; j <= my_ / 2; ++j)
-    for (int i = 0; i <= mx_ / 2; ++i) {
-      const Eigen::Matrix2d B = influence_block(c, i * grid.h, j * grid.h, grid.h);
-      const bool nyquist = 2 * i == mx_ || 2 * j == my_;
-      for (int sj : {1, -1}) {
-        if ((j == 0 || 2 * j == my_) && sj < 0) continue;
-        for (int si : {1, -1}) {
-          if ((i == 0 || 2 * i == mx_) && si < 0) continue;
-          const int pi = si > 0 ? i : mx_ - i, pj = sj > 0 ? j : my_ - j;
-          const std::size_t t = static_cast<std::size_t>(pj) * row + pi;
-          kx[t] = B(0, 0);
-          ky[t] = nyquist ? 0.0 : ((si < 0) != (sj < 0) ? -B(0, 1) : B(0, 1));
-          yy[t] = B(1, 1);
-        }
-      }
-    }
+  // (−M/2 < d ≤ M/2).
+  std::vector<double> yy;
+  place_kernel(*work_, c, grid.h, mx_ / 2 + 1, my_ / 2 + 1, yy);
   std::vector<double> sxx, sxy, syy;
   real_spectra(*work_, yy, sxx, sxy, syy);
   const std::size_t nspec = sxx.size();
