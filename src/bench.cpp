@@ -330,8 +330,6 @@ void step_section(const BenchOptions& o, std::ostream& out) {
   out << "\n";
 }
 
-}  // namespace
-
 // CG iterations for A q = b on a circle in full stick (b = A q* for a random q*), preconditioned
 // by the diagonal of A and by the lattice inverse: the model of docs/THEORY.md, "Preconditioner".
 int cg_iterations(const InfluenceOperator& A, const LatticeInverse* L, const Eigen::VectorXd& b, double tol) {
@@ -388,6 +386,8 @@ void preconditioner_section(const BenchOptions& o, const Compliance& c, std::ost
     out.flush();
   }
 }
+
+}  // namespace
 
 int run_bench(const BenchOptions& o, std::ostream& out) {
   const auto wall0 = std::chrono::steady_clock::now();
