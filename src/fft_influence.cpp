@@ -327,12 +327,6 @@ LatticeInverse::LatticeInverse(const ContactGrid& grid, const Compliance& c) {
 
 LatticeInverse::~LatticeInverse() = default;
 
-std::size_t LatticeInverse::buffer_bytes() const {
-  const std::size_t spectra = (ixx_.size() + ixy_.size() + iyy_.size()) * sizeof(double);
-  const std::size_t buffers = work_ ? 2 * work_->dist * sizeof(double) : 0;
-  return spectra + buffers + cell_.size() * sizeof(long long);
-}
-
 void LatticeInverse::apply(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> q) const {
   if (u.size() != size() || q.size() != size())
     throw std::invalid_argument("LatticeInverse::apply: vector sizes do not match the operator");

@@ -114,7 +114,6 @@ class LatticeInverse {
   void apply(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> q) const;
   int fft_nx() const { return mx_; }
   int fft_ny() const { return my_; }
-  std::size_t buffer_bytes() const;
 
  private:
   int mx_ = 0, my_ = 0;
