@@ -29,11 +29,10 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
 find_package(Threads REQUIRED)
 
-# The physics and I/O library: every part of the data flow, one source file per part.
-file(GLOB TORSLIP_SOURCES CONFIGURE_DEPENDS src/*.cpp src/solvers/*.cpp)
-list(REMOVE_ITEM TORSLIP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+# The physics and I/O library: every part of the data flow, one folder per part under src/.
+file(GLOB_RECURSE TORSLIP_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(torslip_core STATIC ${TORSLIP_SOURCES})
-target_include_directories(torslip_core PUBLIC include)
+target_include_directories(torslip_core PUBLIC include PRIVATE src)
 target_compile_options(torslip_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(torslip_core PUBLIC TORSLIP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(torslip_core PUBLIC Eigen3::Eigen SUNDIALS::kinsol SUNDIALS::nvecserial
@@ -44,8 +43,16 @@ if(TARGET yaml-cpp::yaml-cpp)
   target_link_libraries(torslip_core PUBLIC yaml-cpp::yaml-cpp)
 endif()
 
-add_executable(torslip src/main.cpp)
-target_link_libraries(torslip PRIVATE torslip_core CLI11::CLI11)
+# The program's commands (run, study, bench), outside the library; the tests use them too.
+file(GLOB TORSLIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
+list(REMOVE_ITEM TORSLIP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp)
+add_library(torslip_apps STATIC ${TORSLIP_APP_SOURCES})
+target_include_directories(torslip_apps PUBLIC apps)
+target_link_libraries(torslip_apps PUBLIC torslip_core)
+target_compile_options(torslip_apps PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(torslip apps/main.cpp)
+target_link_libraries(torslip PRIVATE torslip_apps CLI11::CLI11)
 target_compile_definitions(torslip PRIVATE TORSLIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(torslip PRIVATE -Wall -Wextra -Wpedantic)
 
@@ -57,7 +64,9 @@ if(TORSLIP_TESTS)
   foreach(src ${TORSLIP_TESTS_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE torslip_core GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE torslip_apps GTest::gtest GTest::gtest_main)
+    # Unit tests of one part may include the headers that live beside its sources.
+    target_include_directories(${name} PRIVATE src)
     target_compile_definitions(${name} PRIVATE TORSLIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                TORSLIP_BINARY="$<TARGET_FILE:torslip>")
     add_dependencies(${name} torslip)

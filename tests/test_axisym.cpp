@@ -18,12 +18,12 @@
 
 #include "adaptive_quadrature.hpp"
 #include "scene_runner.hpp"
-#include "torslip/axisym.hpp"
-#include "torslip/driver.hpp"
-#include "torslip/history.hpp"
-#include "torslip/reference.hpp"
-#include "torslip/study.hpp"
-#include "torslip/validation.hpp"
+#include "torslip/solvers/axisym.hpp"
+#include "torslip/run/simulation.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/reference/closed_forms.hpp"
+#include "study.hpp"
+#include "torslip/reference/scene_reference.hpp"
 
 using namespace torslip;
 using torslip::testing::Spheres;

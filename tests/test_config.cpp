@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "torslip/config.hpp"
+#include "torslip/input/scene.hpp"
 
 using namespace torslip;
 namespace fs = std::filesystem;

@@ -10,8 +10,8 @@
 #include <random>
 
 #include "adaptive_quadrature.hpp"
-#include "torslip/elastic.hpp"
-#include "torslip/scene.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/geometry/grid.hpp"
 
 namespace torslip {
 namespace {

@@ -20,12 +20,13 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "torslip/config.hpp"
-#include "torslip/elastic.hpp"
-#include "torslip/history.hpp"
-#include "torslip/reference.hpp"
-#include "torslip/scene.hpp"
-#include "torslip/solver.hpp"
+#include "torslip/input/scene.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/reference/closed_forms.hpp"
+#include "torslip/geometry/grid.hpp"
+#include "torslip/solvers/factories.hpp"
+#include "torslip/solvers/problem.hpp"
 
 namespace {
 

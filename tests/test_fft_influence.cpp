@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "torslip/elastic.hpp"
-#include "torslip/scene.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/elastic/lattice_inverse.hpp"
+#include "torslip/geometry/grid.hpp"
 
 namespace torslip {
 namespace {

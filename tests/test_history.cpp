@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "torslip/config.hpp"
-#include "torslip/history.hpp"
+#include "torslip/input/scene.hpp"
+#include "torslip/history/history.hpp"
 
 using namespace torslip;
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "scene_runner.hpp"
-#include "torslip/reference.hpp"
+#include "torslip/reference/closed_forms.hpp"
 
 using namespace torslip;
 using namespace torslip::testing;

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <set>
 
-#include "torslip/config.hpp"
-#include "torslip/elastic.hpp"
-#include "torslip/history.hpp"
-#include "torslip/scene.hpp"
-#include "torslip/solver.hpp"
+#include "solvers/cone/coarse_grid.hpp"
+#include "torslip/input/scene.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/geometry/grid.hpp"
+#include "torslip/solvers/factories.hpp"
+#include "torslip/solvers/problem.hpp"
 
 using namespace torslip;
 

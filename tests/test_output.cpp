@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "torslip/output.hpp"
+#include "torslip/output/recorders.hpp"
 
 namespace fs = std::filesystem;
 using torslip::Column;

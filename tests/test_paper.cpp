@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "scene_runner.hpp"
-#include "torslip/paper.hpp"
-#include "torslip/simplex.hpp"
+#include "torslip/solvers/paper.hpp"
+#include "torslip/solvers/simplex.hpp"
 
 using namespace torslip;
 using torslip::testing::run_scene_text;

@@ -1,6 +1,6 @@
 // Closed-form references: values from /work/shared/REFERENCES.md and the identities that tie
 // the Lubkin, uniform-pressure and Masing formulas together.
-#include "torslip/reference.hpp"
+#include "torslip/reference/closed_forms.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "adaptive_quadrature.hpp"
-#include "torslip/scene.hpp"
+#include "torslip/geometry/grid.hpp"
 
 namespace torslip {
 namespace {

@@ -7,12 +7,13 @@
 #include <cstdio>
 #include <sstream>
 
-#include "torslip/config.hpp"
-#include "torslip/driver.hpp"
-#include "torslip/elastic.hpp"
-#include "torslip/paper.hpp"
-#include "torslip/scene.hpp"
-#include "torslip/solver.hpp"
+#include "torslip/input/scene.hpp"
+#include "torslip/run/simulation.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/solvers/paper.hpp"
+#include "torslip/geometry/grid.hpp"
+#include "torslip/solvers/factories.hpp"
+#include "torslip/solvers/problem.hpp"
 
 using namespace torslip;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "scene_runner.hpp"
-#include "torslip/reference.hpp"
+#include "torslip/reference/closed_forms.hpp"
 
 using namespace torslip;
 using namespace torslip::testing;

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "torslip/solver.hpp"
+#include "torslip/solvers/problem.hpp"
 
 namespace torslip {
 

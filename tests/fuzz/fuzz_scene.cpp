@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "torslip/config.hpp"
+#include "torslip/input/scene.hpp"
 #include "torslip/errors.hpp"
-#include "torslip/history.hpp"
+#include "torslip/history/history.hpp"
 
 namespace {
 

@@ -15,8 +15,8 @@ trap 'rm -rf "$work"' EXIT
 
 # Only the parser's sources: it depends on yaml-cpp and Eigen's headers, nothing else.
 "$CXX" -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I "$root/include" -I /usr/include/eigen3 -DTORSLIP_VERSION='"fuzz"' \
-  "$here/fuzz_scene.cpp" "$root/src/config.cpp" "$root/src/history.cpp" "$root/src/errors.cpp" \
+  -I "$root/include" -I "$root/src" -I /usr/include/eigen3 -DTORSLIP_VERSION='"fuzz"' \
+  "$here/fuzz_scene.cpp" "$root"/src/input/*.cpp "$root/src/history/history.cpp" "$root/src/common/errors.cpp" \
   -lyaml-cpp -o "$work/fuzz_scene"
 
 mkdir -p "$work/corpus" "$work/run"

@@ -1,0 +1,61 @@
+// Recorders: the time series (and per-step fields) written step by step, so that a run stopped
+// half-way leaves readable files holding every finished step.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "torslip/geometry/grid.hpp"
+
+namespace torslip {
+
+struct Column {
+  std::string name;        // /series/<name> in HDF5, the header in CSV
+  bool integer = false;    // stored as int64 in HDF5, printed without decimals in CSV
+  std::string units = {};  // optional: the dataset's "units" attribute in HDF5
+};
+
+struct FieldsRequest {
+  bool traction = false;  // /fields/traction: steps × elements × 2, Pa
+  bool state = false;     // /fields/state: steps × elements, 0 stick 1 slip
+};
+
+// HDF5: /series/<column> (extendible 1-D), /grid/{x,y,area,pressure,friction,region},
+// /fields/*, string attributes on "/". Each append extends the datasets and flushes the file.
+class Hdf5Recorder {
+ public:
+  Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
+               FieldsRequest fields,
+               const std::vector<std::pair<std::string, std::string>>& attributes);
+  ~Hdf5Recorder();  // closes the file
+  Hdf5Recorder(const Hdf5Recorder&) = delete;
+  Hdf5Recorder& operator=(const Hdf5Recorder&) = delete;
+
+  // row: one value per column, in order. traction: 2N values in Pa (interleaved x, y);
+  // state: N values 0/1. Either may be null when not requested.
+  void append(const std::vector<double>& row, const Eigen::VectorXd* traction,
+              const Eigen::VectorXi* state);
+  void set_attribute(const std::string& name, const std::string& value);
+  void close();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// CSV with a header row of the column names; one line per append, flushed.
+class CsvRecorder {
+ public:
+  CsvRecorder(const std::string& path, std::vector<Column> columns);
+  ~CsvRecorder();
+  void append(const std::vector<double>& row);
+  void close();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace torslip

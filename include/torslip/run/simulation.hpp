@@ -1,0 +1,103 @@
+// The run loop: history targets -> step solver (with step splitting) -> whoever records the steps.
+#pragma once
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "torslip/input/scene.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/geometry/grid.hpp"
+#include "torslip/solvers/problem.hpp"
+
+namespace torslip {
+
+struct Rings;
+struct RingProblem;
+
+// Exit status of `torslip run` (INTERFACE.md).
+enum ExitStatus { exit_done = 0, exit_bad_input = 1, exit_solver_failed = 2, exit_gross_slip = 3,
+                  exit_interrupted = 130 };
+
+// One finished step, as handed to the recorders.
+struct StepData {
+  std::size_t index = 0;
+  Target target;
+  const ContactState* state = nullptr;
+  RigidMotion increment;     // the step's rigid-motion increment
+  int iterations = 0;        // solver iterations, failed attempts included
+  int linear_iterations = 0; // the cone solver's CG iterations on the finest grid, likewise
+  int substeps = 0;          // 1 unless the step was split
+  double residual = 0.0;     // of the recorded state
+  double dissipation = 0.0;  // cumulative, J
+  double wall_time = 0.0;    // s
+};
+
+// A scene made ready to run: grid, operator, problem, solver and the expanded history. On the
+// axisymmetric path (solver.method axisym, or auto on a scene that qualifies) the grid holds the
+// rings and there is no influence operator and no ContactProblem.
+class Simulation {
+ public:
+  explicit Simulation(const SceneConfig& scene);
+  Simulation(const Simulation&) = delete;  // the problem refers to the grid and operator it holds
+  Simulation& operator=(const Simulation&) = delete;
+  ~Simulation();
+  const SceneConfig& scene() const { return scene_; }
+  const ContactGrid& grid() const { return grid_; }
+  // The 2D grid's problem; nullptr on the axisymmetric path.
+  const ContactProblem* problem() const { return problem_.get(); }
+  // The rings' problem; nullptr on the 2D grid.
+  const RingProblem* rings() const { return ring_problem_.get(); }
+  Method method() const { return method_; }  // as resolved: never Method::automatic
+  const StepSolver& solver() const { return *solver_; }
+  const std::vector<Target>& targets() const { return targets_; }
+  double setup_time() const { return setup_time_; }
+  const std::string& operator_name() const { return operator_name_; }
+  // Largest moment the discrete contact can carry (N·m) and the centre it spins about then (m):
+  // min_c Σ g_k |x_k − c| on the grid, Σ over the rings of bound_i m_i about the circle's centre.
+  double max_moment() const { return max_moment_; }
+  const Eigen::Vector2d& gross_slip_centre() const { return gross_slip_centre_; }
+
+  // Runs every step from the unloaded state, calling on_step after each; stops early on gross
+  // slip (moment control), on a failed step or when interrupted() says so. Returns the exit status
+  // and, when it is not exit_done, a message saying where and why.
+  int run(const std::function<void(const StepData&)>& on_step, const std::function<bool()>& interrupted,
+          std::string& message);
+  const ContactState& state() const { return state_; }
+
+ private:
+  SceneConfig scene_;
+  ContactGrid grid_;
+  std::unique_ptr<InfluenceOperator> A_;
+  std::unique_ptr<ContactProblem> problem_;
+  std::unique_ptr<Rings> rings_;
+  std::unique_ptr<RingProblem> ring_problem_;
+  std::unique_ptr<StepSolver> solver_;
+  Method method_ = Method::cone;
+  double max_moment_ = 0.0;
+  Eigen::Vector2d gross_slip_centre_ = Eigen::Vector2d::Zero();
+  std::vector<Target> targets_;
+  ContactState state_;
+  double setup_time_ = 0.0;
+  std::string operator_name_;
+};
+
+// Number of elements above which `solver.operator: auto` takes the FFT operator (time per load
+// step of the cone solver on configs/lubkin.yaml: 132 elements 0.21 s dense, 0.46 s FFT (plans
+// included); 224 elements 0.44 s dense, 0.35 s FFT; 484 elements 2.4 s dense, 1.1 s FFT).
+inline constexpr int solver_dense_fft_crossover = 200;
+
+struct RunOptions {
+  std::string hdf5_path;  // empty: the scene's output.file, else outputs/<scene name>.h5
+  std::string csv_path;   // empty: the scene's output.csv, else outputs/<scene name>.csv
+  bool quiet = false;     // no progress and no summary (errors are still printed)
+  // Polled between steps: returning true stops the run cleanly (SIGINT/SIGTERM).
+  std::function<bool()> interrupted;
+};
+
+// Runs a scene end to end into its files. Progress and the summary go to `log`, errors to `err`.
+int run_scene(const SceneConfig& scene, const RunOptions& options, std::ostream& log, std::ostream& err);
+
+}  // namespace torslip
