@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libsundials-dev libhdf5-dev libyaml-cpp-dev libfftw3-dev libcli11-dev  # libraries
   googletest libgtest-dev              # tests
   clang libclang-rt-14-dev             # the scene-parser fuzzer (libFuzzer)
+  clang-format universal-ctags         # the code-shape check (scripts/check_shape.sh)
   python3 python3-matplotlib python3-h5py python3-numpy  # plots
 )
 
