@@ -1,0 +1,267 @@
+// The HDF5 recorder. The file keeps the default (oldest) file format and is flushed after every
+// append: such a file has no "open for writing" flag in its superblock, so any reader (h5py,
+// h5dump) opens it after the writer was killed and sees every step flushed before the kill.
+// The newer format (and SWMR writing, which needs it) leaves that flag set after a kill, and
+// then only SWMR readers open the file until `h5clear -s` is run on it. See docs/OUTPUT.md.
+#include "torslip/output/recorders.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+#include "hdf5_io.hpp"
+#include "record_checks.hpp"
+
+namespace torslip {
+
+using namespace h5;
+
+namespace {
+
+// Holds SIGINT, SIGTERM and SIGHUP in this thread while the file is being changed, so that a
+// stop request lands between two steps and never mid-flush (where it could leave metadata
+// half-written). A signal that arrives meanwhile is delivered when this goes out of scope.
+class DeferStopSignals {
+ public:
+  DeferStopSignals() {
+    sigset_t stop;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    sigaddset(&stop, SIGHUP);
+    active_ = pthread_sigmask(SIG_BLOCK, &stop, &old_) == 0;
+  }
+  ~DeferStopSignals() {
+    if (active_) pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+  DeferStopSignals(const DeferStopSignals&) = delete;
+  DeferStopSignals& operator=(const DeferStopSignals&) = delete;
+
+ private:
+  sigset_t old_{};
+  bool active_ = false;
+};
+
+// The grid's arrays all hold one value per element, and fields need elements to hold.
+void check_grid(const std::string& path, const ContactGrid& grid, FieldsRequest fields) {
+  const auto sized = [&](Eigen::Index size, const char* what) {
+    if (size != grid.x.size())
+      throw std::runtime_error("cannot write " + path + ": grid " + what + " has " +
+                               std::to_string(size) + " entries for " +
+                               std::to_string(grid.size()) + " elements");
+  };
+  sized(grid.y.size(), "y");
+  sized(grid.area.size(), "area");
+  sized(grid.pressure.size(), "pressure");
+  sized(grid.friction.size(), "friction");
+  sized(grid.region.size(), "region");
+  if ((fields.traction || fields.state) && grid.size() == 0)
+    throw std::runtime_error("cannot write " + path + ": fields requested for an empty grid");
+}
+
+// Creates (truncates) the file, and its folder where it is missing.
+Handle create_file(const std::string& path) {
+  make_parent(path);
+  Handle fapl = check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "file access list");
+  // Keep locking (it stops a reader from catching a flush half-done) but do not fail on file
+  // systems that have no locks.
+  check(H5Pset_file_locking(fapl.get(), true, true), path, "file locking");
+  return check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, path,
+               "creating the file");
+}
+
+}  // namespace
+
+struct Hdf5Recorder::Impl {
+  std::string path;
+  std::vector<Column> columns;
+  int elements = 0;
+  FieldsRequest fields;
+  hsize_t steps = 0;
+  // Members are destroyed bottom-up: the file, declared first, closes after its datasets and
+  // groups when the constructor throws half-way.
+  Handle file;
+  Handle series_group, grid_group, fields_group;
+  std::vector<Series> series;
+  Series traction, state;
+  std::vector<std::int8_t> state_buffer;
+
+  void create_series();
+  void write_grid(const ContactGrid& grid);
+  void create_fields();
+
+  void close_objects() {
+    bool ok = true;
+    for (Series& s : series) ok = s.ds.reset() && ok;
+    ok = traction.ds.reset() && ok;
+    ok = state.ds.reset() && ok;
+    ok = series_group.reset() && ok;
+    ok = grid_group.reset() && ok;
+    ok = fields_group.reset() && ok;
+    if (!ok) fail(path, "closing datasets");
+  }
+};
+
+// /series: one extendible dataset per column; 256 steps per chunk (2 KB).
+void Hdf5Recorder::Impl::create_series() {
+  series_group = check(H5Gcreate2(file.get(), "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                       H5Gclose, path, "group /series");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Column& c : columns) {
+    if (c.integer)
+      series.push_back(create_extendible(series_group.get(), "/series", c.name,
+                                         H5T_STD_I64LE, H5T_NATIVE_INT64, {}, 256, nullptr,
+                                         c.units, path));
+    else  // NaN fill: an entry that was never written cannot pass for a value
+      series.push_back(create_extendible(series_group.get(), "/series", c.name,
+                                         H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, 256, &nan,
+                                         c.units, path));
+  }
+}
+
+// /grid: the elements, fixed size.
+void Hdf5Recorder::Impl::write_grid(const ContactGrid& grid) {
+  const auto n = static_cast<hsize_t>(elements);
+  grid_group = check(H5Gcreate2(file.get(), "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Gclose, path, "group /grid");
+  const hid_t g = grid_group.get();
+  write_vector(g, "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.x.data(), n, "m", path);
+  write_vector(g, "y", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.y.data(), n, "m", path);
+  write_vector(g, "area", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.area.data(), n, "m^2", path);
+  write_vector(g, "pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.pressure.data(), n, "Pa",
+               path);
+  write_vector(g, "friction", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.friction.data(), n, "1",
+               path);
+  write_vector(g, "region", H5T_STD_I32LE, H5T_NATIVE_INT, grid.region.data(), n, "", path);
+  // Optional extras, written when the grid carries them.
+  if (grid.P.size() == grid.x.size())
+    write_vector(g, "P", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.P.data(), n, "N", path);
+  if (grid.ix.size() == grid.x.size() && grid.iy.size() == grid.x.size()) {
+    write_vector(g, "ix", H5T_STD_I32LE, H5T_NATIVE_INT, grid.ix.data(), n, "", path);
+    write_vector(g, "iy", H5T_STD_I32LE, H5T_NATIVE_INT, grid.iy.data(), n, "", path);
+  }
+  if (grid.r_inner.size() == grid.x.size() && grid.r_outer.size() == grid.x.size()) {
+    write_vector(g, "r_inner", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.r_inner.data(), n, "m", path);
+    write_vector(g, "r_outer", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.r_outer.data(), n, "m", path);
+  }
+  write_scalar_attribute(g, "h", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.h, path);
+  write_scalar_attribute(g, "x0", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.x0, path);
+  write_scalar_attribute(g, "y0", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.y0, path);
+  write_scalar_attribute(g, "nx", H5T_STD_I32LE, H5T_NATIVE_INT, grid.nx, path);
+  write_scalar_attribute(g, "ny", H5T_STD_I32LE, H5T_NATIVE_INT, grid.ny, path);
+}
+
+// /fields: one step per chunk, so each append writes whole chunks.
+void Hdf5Recorder::Impl::create_fields() {
+  if (!fields.traction && !fields.state) return;
+  const auto n = static_cast<hsize_t>(elements);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  fields_group =
+      check(H5Gcreate2(file.get(), "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+            path, "group /fields");
+  if (fields.traction)
+    traction = create_extendible(fields_group.get(), "/fields", "traction", H5T_IEEE_F64LE,
+                                 H5T_NATIVE_DOUBLE, {n, 2}, 1, &nan, "Pa", path);
+  if (fields.state) {
+    state = create_extendible(fields_group.get(), "/fields", "state", H5T_STD_I8LE,
+                              H5T_NATIVE_INT8, {n}, 1, nullptr, "", path);
+    write_string_attribute(state.ds.get(), "meaning", "0 stick, 1 slip", path);
+    state_buffer.resize(n);
+  }
+}
+
+Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns,
+                           const ContactGrid& grid, FieldsRequest fields,
+                           const std::vector<std::pair<std::string, std::string>>& attributes)
+    : impl_(std::make_unique<Impl>()) {
+  // Errors become exceptions carrying the stack's text; nothing is printed to stderr.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  Impl& m = *impl_;
+  m.path = path;
+  m.columns = std::move(columns);
+  m.fields = fields;
+  m.elements = grid.size();
+  check_grid(path, grid, fields);
+  m.file = create_file(path);
+  for (const auto& [name, value] : attributes)
+    write_string_attribute(m.file.get(), name, value, path);
+  m.create_series();
+  m.write_grid(grid);
+  m.create_fields();
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), path, "flushing");
+}
+
+Hdf5Recorder::~Hdf5Recorder() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor must not throw; close() explicitly to see the error.
+  }
+}
+
+void Hdf5Recorder::append(const std::vector<double>& row, const Eigen::VectorXd* traction,
+                          const Eigen::VectorXi* state) {
+  Impl& m = *impl_;
+  if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
+  // Check everything before touching the file, so a bad call leaves all datasets equally long.
+  if (row.size() != m.columns.size())
+    throw std::runtime_error("cannot write " + m.path + ": row has " + std::to_string(row.size()) +
+                             " values for " + std::to_string(m.columns.size()) + " columns");
+  std::vector<std::int64_t> ints(row.size());
+  for (std::size_t i = 0; i < row.size(); ++i)
+    if (m.columns[i].integer) ints[i] = to_int64(row[i], m.path, m.columns[i].name);
+  const Eigen::Index n = m.elements;
+  if (m.fields.traction && (!traction || traction->size() != 2 * n))
+    throw std::runtime_error("cannot write " + m.path + ": traction needs " +
+                             std::to_string(2 * n) + " values");
+  if (m.fields.state && (!state || state->size() != n))
+    throw std::runtime_error("cannot write " + m.path + ": state needs " + std::to_string(n) +
+                             " values");
+
+  const DeferStopSignals defer;
+  const hsize_t steps = m.steps + 1;
+  for (std::size_t i = 0; i < row.size(); ++i)
+    append_row(m.series[i], steps,
+               m.columns[i].integer ? static_cast<const void*>(&ints[i]) : &row[i], m.path);
+  if (m.fields.traction) append_row(m.traction, steps, traction->data(), m.path);
+  if (m.fields.state) {
+    for (Eigen::Index k = 0; k < n; ++k)
+      m.state_buffer[static_cast<std::size_t>(k)] = static_cast<std::int8_t>((*state)[k]);
+    append_row(m.state, steps, m.state_buffer.data(), m.path);
+  }
+  m.steps = steps;
+  // Metadata and chunks reach the operating system now: a killed run keeps this step.
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
+}
+
+void Hdf5Recorder::set_attribute(const std::string& name, const std::string& value) {
+  Impl& m = *impl_;
+  if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
+  const DeferStopSignals defer;
+  write_string_attribute(m.file.get(), name, value, m.path);
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
+}
+
+void Hdf5Recorder::close() {
+  Impl& m = *impl_;
+  if (m.file.get() < 0) return;
+  const DeferStopSignals defer;
+  // Mark closed first: a failure below is reported once, and a later close() does nothing.
+  Handle file = std::move(m.file);
+  const herr_t flushed = H5Fflush(file.get(), H5F_SCOPE_GLOBAL);
+  if (flushed < 0) {
+    const std::string text = error_text();
+    try {
+      m.close_objects();
+    } catch (...) {
+    }
+    throw std::runtime_error("cannot write " + m.path + ": flushing: " + text);
+  }
+  m.close_objects();
+  if (!file.reset()) fail(m.path, "closing the file");
+}
+
+}  // namespace torslip
