@@ -44,7 +44,7 @@ if(TARGET yaml-cpp::yaml-cpp)
 endif()
 
 # The program's commands (run, study, bench), outside the library; the tests use them too.
-file(GLOB TORSLIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
+file(GLOB_RECURSE TORSLIP_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 list(REMOVE_ITEM TORSLIP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp)
 add_library(torslip_apps STATIC ${TORSLIP_APP_SOURCES})
 target_include_directories(torslip_apps PUBLIC apps)

@@ -1,5 +1,5 @@
 // `torslip bench`: timing and memory of the influence operators on circular contacts, as a
-// Markdown report (docs/PERFORMANCE.md).
+// Markdown report (docs/PERFORMANCE.md). Its tables are written in apps/bench/.
 #pragma once
 #include <functional>
 #include <ostream>

@@ -3,64 +3,137 @@
 #include <malloc.h>
 
 #include <csignal>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "torslip/input/scene.hpp"
-#include "torslip/run/simulation.hpp"
-#include "study.hpp"
 #include "bench.hpp"
-#include "torslip/solvers/problem.hpp"
-#include <chrono>
-#include <fstream>
+#include "exit_status.hpp"
+#include "study.hpp"
+#include "torslip/input/scene.hpp"
+#include "torslip/run/run_scene.hpp"
+#include "torslip/errors.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void on_signal(int) { g_stop = 1; }
+
+// Each command's options, bound to its CLI11 subcommand (which keeps pointers into them).
+struct RunCommand {
+  CLI::App* app = nullptr;
+  std::string config;
+  torslip::RunOptions opt;
+};
+
+struct StudyCommand {
+  CLI::App* app = nullptr;
+  std::string config, grids = "8,12,16,24,32,48,64,96", solvers = "cone";
+  torslip::StudyOptions opt;
+  bool no_plot = false;
+};
+
+struct BenchCommand {
+  CLI::App* app = nullptr;
+  std::string out;
+  int step_max = 1000000;
+  bool no_cycle = false;
+};
+
+void add_run(CLI::App& app, RunCommand& c) {
+  c.app = app.add_subcommand("run", "run a scene file: the load history, step by step");
+  c.app->add_option("CONFIG", c.config, "scene file (YAML)")->required();
+  c.app->add_option("-o,--output", c.opt.hdf5_path, "HDF5 output (default: the scene's output.file)");
+  c.app->add_option("--csv", c.opt.csv_path, "CSV output (default: the scene's output.csv)");
+  c.app->add_flag("--quiet,-q", c.opt.quiet, "print errors only");
+}
+
+void add_study(CLI::App& app, StudyCommand& c) {
+  CLI::App* study = c.app =
+      app.add_subcommand("study", "error against run time: the scene on several grids and solvers");
+  torslip::StudyOptions& sopt = c.opt;
+  study->add_option("CONFIG", c.config, "scene file (YAML) with a closed-form reference")->required();
+  study->add_option("--grids", c.grids, "elements across (axisym: rings across the radius), comma-separated")->capture_default_str();
+  study->add_option("--solvers", c.solvers, "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")->capture_default_str();
+  study->add_option("--repeat", sopt.repeat, "runs per row; the median wall time is kept")->capture_default_str();
+  study->add_option("-o,--output", sopt.csv, "CSV table (default outputs/<scene>_study.csv)");
+  study->add_flag("--richardson", sopt.richardson, "add the Richardson-extrapolated final twist error");
+  study->add_option("--plot-dir", sopt.plot_dir, "folder for the error-against-time plot (default: beside the CSV)");
+  study->add_flag("--no-plot", c.no_plot, "write the table only");
+}
+
+void add_bench(CLI::App& app, BenchCommand& c) {
+  c.app = app.add_subcommand("bench", "time and memory of the influence operators and of a load step");
+  c.app->add_option("-o,--output", c.out, "Markdown report (default: standard output)");
+  c.app->add_option("--step-max", c.step_max, "largest grid (elements) of the per-step rows")->capture_default_str();
+  c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
+}
+
+int run_command(const RunCommand& c) {
+  const torslip::SceneConfig scene = torslip::load_scene(c.config);
+  return torslip::exit_code(torslip::run_scene(scene, c.opt, std::cout, std::cerr));
+}
+
+int study_command(StudyCommand& c) {
+  auto split = [](const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    for (std::string item; std::getline(ss, item, ',');)
+      if (!item.empty()) out.push_back(item);
+    return out;
+  };
+  torslip::StudyOptions& sopt = c.opt;
+  sopt.grids.clear();
+  for (const std::string& g : split(c.grids)) {
+    try {
+      sopt.grids.push_back(std::stoi(g));
+    } catch (const std::exception&) {
+      std::cerr << "torslip study: --grids: '" << g << "' is not an integer\n";
+      return torslip::exit_bad_input;
+    }
+    if (sopt.grids.back() < 2) {
+      std::cerr << "torslip study: --grids: " << g << " is below 2 elements across\n";
+      return torslip::exit_bad_input;
+    }
+  }
+  sopt.solvers = split(c.solvers);
+  if (!c.no_plot) sopt.plot_script = std::string(TORSLIP_SOURCE_DIR) + "/scripts/plot.py";
+  const torslip::SceneConfig scene = torslip::load_scene(c.config);
+  return torslip::run_study(scene, sopt, std::cout, std::cerr);
+}
+
+int bench_command(const BenchCommand& c) {
+  torslip::BenchOptions bo;
+  std::erase_if(bo.step_sizes, [&](int n) { return n > c.step_max; });
+  if (c.no_cycle) bo.cycle_n = 0;
+  if (c.out.empty()) return torslip::run_bench(bo, std::cout);
+  std::ofstream f(c.out);
+  if (!f) {
+    std::cerr << "torslip bench: cannot write " << c.out << "\n";
+    return torslip::exit_bad_input;
+  }
+  return torslip::run_bench(bo, f);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // A step on a large grid allocates and frees vectors of tens of MiB every Newton iteration.
-  // glibc would map each one afresh (and return freed heap to the system), so every iteration
-  // paid its page faults again: on 10⁶ elements a third of the step's wall time. Take every
-  // block from the heap and keep the heap's top in the process.
+  // glibc would map each one afresh (and return freed heap to the system), so that every
+  // iteration pays its page faults again. Take every block from the heap and keep the heap's top
+  // in the process (what it saves: docs/PERFORMANCE.md, "The cone solver's cost per load step").
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"torslip: frictional contact of two elastic bodies under a twisting moment"};
   app.set_version_flag("--version", std::string("torslip ") + TORSLIP_VERSION);
   app.require_subcommand(1);
-
-  auto* run = app.add_subcommand("run", "run a scene file: the load history, step by step");
-  std::string config;
-  torslip::RunOptions opt;
-  run->add_option("CONFIG", config, "scene file (YAML)")->required();
-  run->add_option("-o,--output", opt.hdf5_path, "HDF5 output (default: the scene's output.file)");
-  run->add_option("--csv", opt.csv_path, "CSV output (default: the scene's output.csv)");
-  run->add_flag("--quiet,-q", opt.quiet, "print errors only");
-
-  auto* study = app.add_subcommand("study", "error against run time: the scene on several grids and solvers");
-  std::string study_config, grids = "8,12,16,24,32,48,64,96", solvers = "cone";
-  torslip::StudyOptions sopt;
-  study->add_option("CONFIG", study_config, "scene file (YAML) with a closed-form reference")->required();
-  study->add_option("--grids", grids, "elements across (axisym: rings across the radius), comma-separated")->capture_default_str();
-  study->add_option("--solvers", solvers, "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")->capture_default_str();
-  study->add_option("--repeat", sopt.repeat, "runs per row; the median wall time is kept")->capture_default_str();
-  study->add_option("-o,--output", sopt.csv, "CSV table (default outputs/<scene>_study.csv)");
-  study->add_flag("--richardson", sopt.richardson, "add the Richardson-extrapolated final twist error");
-  study->add_option("--plot-dir", sopt.plot_dir, "folder for the error-against-time plot (default: beside the CSV)");
-  bool no_plot = false;
-  study->add_flag("--no-plot", no_plot, "write the table only");
-
-  auto* bench = app.add_subcommand("bench", "time and memory of the influence operators and of a load step");
-  std::string bench_out;
-  int step_max = 1000000;
-  bool no_cycle = false;
-  bench->add_option("-o,--output", bench_out, "Markdown report (default: standard output)");
-  bench->add_option("--step-max", step_max, "largest grid (elements) of the per-step rows")->capture_default_str();
-  bench->add_flag("--no-cycle", no_cycle, "leave out the 100-step cycle on the 256-across grid");
-
+  RunCommand run;
+  StudyCommand study;
+  BenchCommand bench;
+  add_run(app, run);
+  add_study(app, study);
+  add_bench(app, bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,48 +143,11 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  opt.interrupted = [] { return g_stop != 0; };
+  run.opt.interrupted = [] { return g_stop != 0; };
   try {
-    if (bench->parsed()) {
-      torslip::BenchOptions bo;
-      std::erase_if(bo.step_sizes, [&](int n) { return n > step_max; });
-      if (no_cycle) bo.cycle_n = 0;
-      if (bench_out.empty()) return torslip::run_bench(bo, std::cout);
-      std::ofstream f(bench_out);
-      if (!f) {
-        std::cerr << "torslip bench: cannot write " << bench_out << "\n";
-        return torslip::exit_bad_input;
-      }
-      return torslip::run_bench(bo, f);
-    }
-    if (study->parsed()) {
-      auto split = [](const std::string& s) {
-        std::vector<std::string> out;
-        std::stringstream ss(s);
-        for (std::string item; std::getline(ss, item, ',');)
-          if (!item.empty()) out.push_back(item);
-        return out;
-      };
-      sopt.grids.clear();
-      for (const std::string& g : split(grids)) {
-        try {
-          sopt.grids.push_back(std::stoi(g));
-        } catch (const std::exception&) {
-          std::cerr << "torslip study: --grids: '" << g << "' is not an integer\n";
-          return torslip::exit_bad_input;
-        }
-        if (sopt.grids.back() < 2) {
-          std::cerr << "torslip study: --grids: " << g << " is below 2 elements across\n";
-          return torslip::exit_bad_input;
-        }
-      }
-      sopt.solvers = split(solvers);
-      if (!no_plot) sopt.plot_script = std::string(TORSLIP_SOURCE_DIR) + "/scripts/plot.py";
-      const torslip::SceneConfig scene = torslip::load_scene(study_config);
-      return torslip::run_study(scene, sopt, std::cout, std::cerr);
-    }
-    const torslip::SceneConfig scene = torslip::load_scene(config);
-    return torslip::run_scene(scene, opt, std::cout, std::cerr);
+    if (bench.app->parsed()) return bench_command(bench);
+    if (study.app->parsed()) return study_command(study);
+    return run_command(run);
   } catch (const torslip::InputError& e) {
     std::cerr << "torslip: " << e.what() << "\n";
     return torslip::exit_bad_input;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "exit_status.hpp"
 #include "torslip/input/scene.hpp"
 
 namespace torslip {
@@ -18,6 +19,8 @@ struct StudyOptions {
   std::string plot_dir;     // where the plot goes (empty: beside the CSV)
 };
 
+// Returns the program's exit code: exit_done, exit_bad_input (no reference, the table cannot be
+// written) or exit_solver_failed (a row failed; the table holds it).
 int run_study(const SceneConfig& scene, const StudyOptions& options, std::ostream& log, std::ostream& err);
 
 }  // namespace torslip

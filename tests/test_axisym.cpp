@@ -63,7 +63,7 @@ struct Row {
 struct Outcome {
   std::unique_ptr<Simulation> sim;
   std::vector<Row> rows;
-  int status = -1;
+  RunStatus status = RunStatus::done;
   std::string message;
 };
 
@@ -243,7 +243,7 @@ TEST(Axisym, FullStickStiffnessIsMindlins) {
                              "  control: twist\n  segments:\n    - ramp: {to: 1.0e-3, steps: 2}\n"
                              "solver: {method: axisym, rings: " + std::to_string(n) + "}\n";
     Outcome r = run(yaml);
-    ASSERT_EQ(r.status, exit_done) << r.message;
+    ASSERT_EQ(r.status, RunStatus::done) << r.message;
     EXPECT_NEAR(r.rows.back().stick_area, pi * sp.a * sp.a, 1e-14 * pi * sp.a * sp.a) << "nothing slips";
     const double stiffness = r.rows.back().M / r.rows.back().twist;
     const double err = std::abs(stiffness / (16.0 / 3.0 * sp.Gpair() * std::pow(sp.a, 3)) - 1.0);
@@ -307,7 +307,7 @@ TEST(Axisym, TorsionDependsOnTheShearModulusAlone) {
                              "    - {shape: circle, radius: 1.0e-3, pressure: {hertz: {p0: 1.0e9}}}\ngrid: {n: 8}\n"
                              "history:\n" + moment_ramp(0.03, 3) + "solver: {method: axisym}\n";
     Outcome r = run(yaml);
-    ASSERT_EQ(r.status, exit_done) << r.message;
+    ASSERT_EQ(r.status, RunStatus::done) << r.message;
     twist.push_back(r.rows.back().twist);
   }
   EXPECT_NEAR(twist[0], twist[1], 1e-12 * twist[0]);
@@ -327,7 +327,7 @@ TEST(Axisym, LubkinRampWithTheDefaultRings) {
   const ContactGrid& g = sim.grid();
   double worst = 0.0, worst_c = 0.0;
   std::string message;
-  const int status = sim.run(
+  const RunStatus status = sim.run(
       [&](const StepData& d) {
         EXPECT_LE(d.residual, 1e-10);
         EXPECT_NEAR(d.state->M, d.target.value, 1e-12 * sp.Mmax());
@@ -353,7 +353,7 @@ TEST(Axisym, LubkinRampWithTheDefaultRings) {
         EXPECT_EQ(d.state->motion.dy, 0.0);
       },
       nullptr, message);
-  ASSERT_EQ(status, exit_done) << message;
+  ASSERT_EQ(status, RunStatus::done) << message;
   const double final_err = rel(sim.state().motion.twist, 2.53424e-3);
   EXPECT_LT(final_err, 5e-4) << "the seed paper's example: exact pair twist 2.53424e-3 rad";
   EXPECT_NEAR(sim.state().motion.twist, sp.twist(0.3), 5e-4 * sp.twist(0.3));
@@ -371,7 +371,7 @@ TEST(Axisym, TwistErrorShrinksWithTheRingCount) {
   double previous = 1.0;
   for (int n : {25, 50, 100, 200}) {
     Outcome r = run(spheres(moment_ramp(0.3, 30), n));
-    ASSERT_EQ(r.status, exit_done) << r.message;
+    ASSERT_EQ(r.status, RunStatus::done) << r.message;
     double worst = 0.0;
     for (const Row& row : r.rows) worst = std::max(worst, rel(row.twist, sp.twist(row.target)));
     EXPECT_LT(worst, previous / 2.0) << "n = " << n;
@@ -395,10 +395,10 @@ TEST(Axisym, UnloadingAndReloadingFollowMasing) {
     Outcome loop = run(spheres("  control: moment\n  segments:\n    - ramp: {to: " + num(Ms) + ", steps: 6}\n"
                            "    - ramp: {to: " + num(-Ms) + ", steps: 12}\n    - ramp: {to: " + num(Ms) +
                                ", steps: 12}\n", n));
-    ASSERT_EQ(loop.status, exit_done) << loop.message;
+    ASSERT_EQ(loop.status, RunStatus::done) << loop.message;
     // The rings' virgin curve at the half-moments (M* − M)/2 = M*/12, 2M*/12, ..., M*.
     Outcome virgin = run(spheres(moment_ramp(Ms, 12), n));
-    ASSERT_EQ(virgin.status, exit_done) << virgin.message;
+    ASSERT_EQ(virgin.status, RunStatus::done) << virgin.message;
     const double gs = loop.rows[5].twist;
     double exact_err = 0.0;
     for (int k = 1; k <= 12; ++k) {
@@ -435,7 +435,7 @@ TEST(Axisym, DeresiewiczCycleDissipation) {
   for (int n : {25, 50, 100}) {
     Outcome r = run(spheres("  control: moment\n  segments:\n    - cycle: {amplitude: " + num(Ms) +
                             ", cycles: 2, steps_per_cycle: 40, shape: triangle}\n", n));
-    ASSERT_EQ(r.status, exit_done) << r.message;
+    ASSERT_EQ(r.status, RunStatus::done) << r.message;
     ASSERT_EQ(r.rows.size(), 80u);
     // One loop: from the first peak +M* (step 9) through −M* to the second peak (step 49).
     for (std::size_t i = 1; i < r.rows.size(); ++i)
@@ -459,7 +459,7 @@ TEST(Axisym, DeresiewiczCycleDissipation) {
 TEST(Axisym, GrossSlip) {
   Outcome r = run(spheres("  control: twist\n  segments:\n    - ramp: {to: 0.02, steps: 10}\n    - ramp: {to: 0.2, steps: 3}\n"
                       "    - ramp: {to: 0.0, steps: 4}\n"));
-  ASSERT_EQ(r.status, exit_done) << r.message;
+  ASSERT_EQ(r.status, RunStatus::done) << r.message;
   const RingProblem& p = *r.sim->rings();
   EXPECT_NEAR(p.max_moment, (p.bound.array() * p.rings.moment.array()).sum(), 1e-15 * p.max_moment);
   const Spheres sp;
@@ -474,13 +474,13 @@ TEST(Axisym, GrossSlip) {
   EXPECT_LT(r.rows[13].M, 0.9 * p.max_moment);
 
   Outcome over = run(spheres(moment_ramp(0.6, 10)));
-  EXPECT_EQ(over.status, exit_gross_slip);
+  EXPECT_EQ(over.status, RunStatus::gross_slip);
   EXPECT_EQ(over.rows.size(), 8u) << "0.06 ... 0.48 N*m below M_max = 0.523 N*m";
   EXPECT_NE(over.message.find("largest moment the contact can carry"), std::string::npos) << over.message;
 
   // Just below it only the innermost rings stick, and the step converges.
   Outcome near = run(spheres("  control: moment\n  segments:\n    - table: {values: [" + num(0.999999 * p.max_moment) + "]}\n"));
-  ASSERT_EQ(near.status, exit_done) << near.message;
+  ASSERT_EQ(near.status, RunStatus::done) << near.message;
   EXPECT_GT(near.rows[0].stick_area, 0.0);
   EXPECT_LT(near.rows[0].stick_area, 0.01 * pi * sp.a * sp.a);
 }
@@ -494,13 +494,13 @@ TEST(Axisym, GrossSlip) {
 TEST(Axisym, AgreesWithTheConeSolverWithinTheGridError) {
   const Spheres sp;
   Outcome rings = run(spheres(moment_ramp(0.3, 10)));
-  ASSERT_EQ(rings.status, exit_done) << rings.message;
+  ASSERT_EQ(rings.status, RunStatus::done) << rings.message;
   double previous = 1.0, previous_final = 1.0;
   for (int n : {12, 24}) {
     std::string yaml = spheres(moment_ramp(0.3, 10), 0, "cone");
     yaml.replace(yaml.find("grid: {n: 24}"), 13, "grid: {n: " + std::to_string(n) + "}");
     Outcome grid = run(yaml);
-    ASSERT_EQ(grid.status, exit_done) << grid.message;
+    ASSERT_EQ(grid.status, RunStatus::done) << grid.message;
     ASSERT_EQ(grid.sim->method(), Method::cone);
     double diff = 0.0;
     for (std::size_t i = 0; i < rings.rows.size(); ++i) {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "torslip/input/scene.hpp"
-#include "torslip/run/simulation.hpp"
+#include "torslip/run/run_scene.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/solvers/paper.hpp"
 #include "torslip/geometry/grid.hpp"
@@ -143,7 +143,7 @@ TEST(Symmetry, RunLogSaysWhatWasLeftOut) {
     opt.hdf5_path = dir + "/sym_left_out.h5";
     opt.csv_path = dir + "/sym_left_out.csv";
     std::ostringstream log, err;
-    EXPECT_EQ(run_scene(sc, opt, log, err), 0) << err.str();
+    EXPECT_EQ(run_scene(sc, opt, log, err), RunStatus::done) << err.str();
     return log.str();
   };
   const std::string squares = log_of(two_squares);

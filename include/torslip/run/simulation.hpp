@@ -2,7 +2,6 @@
 #pragma once
 #include <functional>
 #include <memory>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,9 +16,14 @@ namespace torslip {
 struct Rings;
 struct RingProblem;
 
-// Exit status of `torslip run` (INTERFACE.md).
-enum ExitStatus { exit_done = 0, exit_bad_input = 1, exit_solver_failed = 2, exit_gross_slip = 3,
-                  exit_interrupted = 130 };
+// How a run ended. Set-up failures are exceptions (InputError, SolverError) instead; the program
+// maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
+enum class RunStatus {
+  done,           // every step of the history finished
+  gross_slip,     // moment control: a target at or beyond the largest moment the contact carries
+  solver_failed,  // a step did not converge, even split max_bisections times
+  interrupted     // interrupted() said stop, between two steps
+};
 
 // One finished step, as handed to the recorders.
 struct StepData {
@@ -61,9 +65,9 @@ class Simulation {
   const Eigen::Vector2d& gross_slip_centre() const { return gross_slip_centre_; }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
-  // slip (moment control), on a failed step or when interrupted() says so. Returns the exit status
-  // and, when it is not exit_done, a message saying where and why.
-  int run(const std::function<void(const StepData&)>& on_step, const std::function<bool()>& interrupted,
+  // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
+  // and, when it is not RunStatus::done, a message saying where and why.
+  RunStatus run(const std::function<void(const StepData&)>& on_step, const std::function<bool()>& interrupted,
           std::string& message);
   const ContactState& state() const { return state_; }
 
@@ -82,22 +86,16 @@ class Simulation {
   ContactState state_;
   double setup_time_ = 0.0;
   std::string operator_name_;
+
+  // The set-up's steps, in the order the constructor takes them.
+  void set_up_rings(const Compliance& compliance);
+  void set_up_grid(const Compliance& compliance);
+  void set_up_grid_solver(const Compliance& compliance);
 };
 
 // Number of elements above which `solver.operator: auto` takes the FFT operator (time per load
 // step of the cone solver on configs/lubkin.yaml: 132 elements 0.21 s dense, 0.46 s FFT (plans
 // included); 224 elements 0.44 s dense, 0.35 s FFT; 484 elements 2.4 s dense, 1.1 s FFT).
 inline constexpr int solver_dense_fft_crossover = 200;
-
-struct RunOptions {
-  std::string hdf5_path;  // empty: the scene's output.file, else outputs/<scene name>.h5
-  std::string csv_path;   // empty: the scene's output.csv, else outputs/<scene name>.csv
-  bool quiet = false;     // no progress and no summary (errors are still printed)
-  // Polled between steps: returning true stops the run cleanly (SIGINT/SIGTERM).
-  std::function<bool()> interrupted;
-};
-
-// Runs a scene end to end into its files. Progress and the summary go to `log`, errors to `err`.
-int run_scene(const SceneConfig& scene, const RunOptions& options, std::ostream& log, std::ostream& err);
 
 }  // namespace torslip

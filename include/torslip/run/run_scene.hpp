@@ -1,0 +1,26 @@
+// A scene run end to end into its files: the Simulation, the HDF5 and CSV recorders fed one row
+// per finished step, the log's header and summary.
+#pragma once
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "torslip/input/scene.hpp"
+#include "torslip/run/simulation.hpp"
+
+namespace torslip {
+
+struct RunOptions {
+  std::string hdf5_path;  // empty: the scene's output.file, else outputs/<scene name>.h5
+  std::string csv_path;   // empty: the scene's output.csv, else outputs/<scene name>.csv
+  bool quiet = false;     // no progress and no summary (errors are still printed)
+  // Polled between steps: returning true stops the run cleanly (SIGINT/SIGTERM).
+  std::function<bool()> interrupted;
+};
+
+// Runs a scene end to end into its files. Progress and the summary go to `log`, errors to `err`;
+// a run that stops early says why on `err`. Set-up failures throw (InputError, SolverError), as
+// do output files that cannot be written.
+RunStatus run_scene(const SceneConfig& scene, const RunOptions& options, std::ostream& log, std::ostream& err);
+
+}  // namespace torslip

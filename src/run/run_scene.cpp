@@ -1,0 +1,278 @@
+// A scene run end to end: the Simulation's steps, each recorded at once into the HDF5 and CSV
+// files (so a run stopped half-way leaves every finished step), with the log's header and summary.
+#include "torslip/run/run_scene.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "torslip/output/recorders.hpp"
+#include "torslip/reference/scene_reference.hpp"
+#include "torslip/solvers/axisym.hpp"
+
+namespace torslip {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+using Attributes = std::vector<std::pair<std::string, std::string>>;
+
+// The command line's path, else the scene's, else outputs/<scene name><ext>.
+std::string output_path(const std::string& option, const std::string& from_scene, const SceneConfig& scene,
+                        const std::string& ext) {
+  if (!option.empty()) return option;
+  if (!from_scene.empty()) return from_scene;
+  std::filesystem::path p(scene.path.empty() ? "scene" : scene.path);
+  return (std::filesystem::path("outputs") / p.stem()).string() + ext;
+}
+
+// The series of both files, one value per step (docs/OUTPUT.md).
+std::vector<Column> series_columns(int n_regions) {
+  std::vector<Column> columns = {
+      {"step", true, "1"},         {"segment", true, "1"},   {"M", false, "N*m"},
+      {"twist", false, "rad"},     {"dx", false, "m"},       {"dy", false, "m"},
+      {"xc", false, "m"},          {"yc", false, "m"},       {"xc_step", false, "m"},
+      {"yc_step", false, "m"},     {"stick_fraction", false, "1"}};
+  for (int r = 0; r < n_regions; ++r)
+    columns.push_back({"stick_fraction_" + std::to_string(r), false, "1"});
+  columns.push_back({"dissipation", false, "J"});
+  columns.push_back({"iterations", true, "1"});
+  columns.push_back({"substeps", true, "1"});
+  columns.push_back({"residual", false, "1"});
+  columns.push_back({"wall_time", false, "s"});
+  return columns;
+}
+
+// What this run leaves out because its scene does not need it (the log says it too).
+std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulation& sim) {
+  std::vector<std::string> left_out;
+  if (sim.method() == Method::axisym)
+    left_out.push_back(std::string(scene.solver.method == Method::automatic ? "auto chose rings: " : "") +
+                       "the 2D grid and its influence operator (one circle with an axisymmetric pressure, "
+                       "solved as a one-dimensional problem in rings)");
+  else if (sim.problem() && sim.solver().name() == "paper-lp" && !sim.problem()->symmetry.left_out().empty())
+    left_out.push_back(sim.problem()->symmetry.left_out());
+  if (!scene.output.traction && !scene.output.state)
+    left_out.push_back("the per-element fields (output.fields asks for none): neither computed nor stored");
+  else if (!scene.output.traction)
+    left_out.push_back("the traction field (not in output.fields)");
+  else if (!scene.output.state)
+    left_out.push_back("the state field (not in output.fields)");
+  return left_out;
+}
+
+// The HDF5 file's attributes on "/": the scene, the program and how this run solved it.
+Attributes run_attributes(const SceneConfig& scene, const Simulation& sim, const std::vector<std::string>& left_out) {
+  const bool axisym = sim.method() == Method::axisym;
+  std::ostringstream mm;
+  mm << std::setprecision(17) << sim.max_moment();
+  Attributes attrs = {
+      {"config", scene.text},
+      {"version", TORSLIP_VERSION},
+      {"solver", sim.solver().name()},
+      {"operator", sim.operator_name()},
+      {"formulation", sim.solver().incremental()
+                          ? "incremental: each step starts from the previous state"
+                          : "total: each step solved from scratch for its target"},
+      {"units", "SI: m, N, Pa, rad, N*m, J, s"},
+      {"title", scene.title},
+      {"control", scene.history.control == Control::moment ? "moment" : "twist"},
+      {"max_moment", mm.str()},
+      {"geometry", axisym ? "axisymmetric rings: element i is ring i, /grid/r_inner <= r <= /grid/r_outer about "
+                            "the circle's centre (/grid attributes x0, y0); /grid/x - x0 is its moment radius "
+                            "(2/3)(r_outer^3 - r_inner^3)/(r_outer^2 - r_inner^2), /grid/y = y0, and its force is "
+                            "circumferential (the y component)"
+                          : "square elements of side h on one lattice: /grid/x, /grid/y are their centres"}};
+  if (axisym) attrs.push_back({"rings", std::to_string(sim.grid().size())});
+  std::string left_out_text;
+  for (const std::string& l : left_out) left_out_text += (left_out_text.empty() ? "" : "; ") + l;
+  attrs.push_back({"left_out", left_out_text.empty() ? "nothing" : left_out_text});
+  return attrs;
+}
+
+// Opens one output file; a path from the scene that cannot be written is bad input at its key.
+template <class Make>
+auto open_output(Make make, bool from_scene, const Mark& mark, const char* key) {
+  try {
+    return make();
+  } catch (const std::runtime_error& e) {
+    if (from_scene) throw InputError(mark, key, e.what());
+    throw;
+  }
+}
+
+// The log's opening lines: the scene, its discretisation and set-up, what the run leaves out.
+void print_header(std::ostream& log, const SceneConfig& scene, const Simulation& sim,
+                  const std::vector<std::string>& left_out) {
+  const ContactGrid& grid = sim.grid();
+  log << "torslip " << TORSLIP_VERSION << ": " << (scene.title.empty() ? scene.path : scene.title) << "\n";
+  if (sim.method() == Method::axisym)
+    log << "  axisymmetric path: " << grid.size() << " rings across the radius (a = " << sim.rings()->rings.a
+        << " m; the grid key is not used), " << sim.targets().size() << " steps, " << sim.solver().name()
+        << " solver, set up in " << std::setprecision(3) << sim.setup_time() << " s\n";
+  else
+    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.targets().size() << " steps, "
+        << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
+        << std::setprecision(3) << sim.setup_time() << " s\n";
+  log << "  largest moment the contact can carry: " << std::setprecision(6) << sim.max_moment() << " N*m\n";
+  for (const std::string& l : left_out) log << "  left out: " << l << "\n";
+}
+
+// Centre of rotation: where the rigid motion's displacement vanishes; undefined (NaN) when the
+// rotation is zero against the largest twist seen so far (a pure translation or none).
+void rotation_centre(const RigidMotion& m, double max_twist, double& xc, double& yc) {
+  if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0) {
+    xc = 0.0 - m.dy / m.twist;  // 0.0 − : an exact zero prints as 0, not −0
+    yc = m.dx / m.twist;
+  } else {
+    xc = yc = nan;
+  }
+}
+
+// Turns each finished step into one row of the series (and the fields asked for) and appends it
+// to both files.
+class StepRecorder {
+ public:
+  StepRecorder(const SceneConfig& scene, const ContactGrid& grid, Hdf5Recorder& hdf5, CsvRecorder& csv)
+      : scene_(scene), grid_(grid), hdf5_(hdf5), csv_(csv), n_regions_(static_cast<int>(grid.region_area.size())),
+        total_area_(grid.area.sum()), traction_(2 * grid.size()) {}
+
+  void operator()(const StepData& d) {
+    const std::vector<double> row = series_row(d);
+    const ContactState& state = *d.state;
+    const Eigen::VectorXd* tr = nullptr;
+    if (scene_.output.traction) {
+      // The mean traction over the element's square (the force is spread over it).
+      for (int k = 0; k < grid_.size(); ++k)
+        traction_.segment<2>(2 * k) = state.F.segment<2>(2 * k) / (grid_.h * grid_.h);
+      tr = &traction_;
+    }
+    hdf5_.append(row, tr, scene_.output.state ? &state.slip : nullptr);
+    csv_.append(row);
+  }
+
+  double dissipation() const { return dissipation_; }  // cumulative, J, at the last step recorded
+
+ private:
+  // One value per column of series_columns, in order.
+  std::vector<double> series_row(const StepData& d) {
+    const ContactState& state = *d.state;
+    max_twist_ = std::max(max_twist_, std::abs(state.motion.twist));
+    dissipation_ = d.dissipation;
+    double xc, yc, xs, ys;
+    rotation_centre(state.motion, max_twist_, xc, yc);
+    rotation_centre(d.increment, max_twist_, xs, ys);
+    std::vector<double> stick_area(n_regions_, 0.0);
+    double stick_total = 0.0;
+    for (int k = 0; k < grid_.size(); ++k)
+      if (!state.slip[k]) {
+        stick_area[grid_.region[k]] += grid_.area[k];
+        stick_total += grid_.area[k];
+      }
+    std::vector<double> row = {double(d.index), double(d.target.segment), state.M, state.motion.twist,
+                               state.motion.dx, state.motion.dy, xc, yc, xs, ys,
+                               stick_total / total_area_};
+    for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / grid_.region_area[r]);
+    row.insert(row.end(), {d.dissipation, double(d.iterations), double(d.substeps), d.residual, d.wall_time});
+    return row;
+  }
+
+  const SceneConfig& scene_;
+  const ContactGrid& grid_;
+  Hdf5Recorder& hdf5_;
+  CsvRecorder& csv_;
+  const int n_regions_;
+  const double total_area_;
+  Eigen::VectorXd traction_;
+  double max_twist_ = 0.0, dissipation_ = 0.0;
+};
+
+// The final twist and stick radius against the closed-form reference: the same one `torslip
+// study` measures against (apps/study.cpp); Lubkin for a monotonic history, Masing's rule after
+// reversals.
+void print_reference(std::ostream& log, const SceneReference& ref, const Simulation& sim, double stick_area) {
+  const ContactGrid& grid = sim.grid();
+  const ContactState& state = sim.state();
+  const bool axisym = sim.method() == Method::axisym;
+  std::vector<double> moments;
+  for (const Target& t : sim.targets()) moments.push_back(t.value);
+  const std::vector<double> exact = reference_twists(ref, moments);
+  const bool virgin = monotonic(moments);
+  double exact_peak = 0.0;
+  for (double e : exact) exact_peak = std::max(exact_peak, std::abs(e));
+  const double exact_twist = exact.back();
+  // After reversals the final twist may be near zero: compare against the largest twist then.
+  const double scale = virgin ? std::abs(exact_twist) : exact_peak;
+  log << "  " << (virgin ? "Lubkin" : "Lubkin/Masing") << " reference (a = " << ref.a
+      << " m, M_max = 3 pi f P a/16 = " << ref.max_moment << " N*m):\n"
+      << "    twist        " << std::setw(12) << state.motion.twist << " rad   exact " << std::setw(12)
+      << exact_twist << " rad   difference " << std::showpos << std::setprecision(3)
+      << 100.0 * (state.motion.twist - exact_twist) / scale << std::noshowpos
+      << (virgin ? " %\n" : " % of the largest twist\n");
+  if (!virgin) return;
+  const double c_num = std::sqrt(stick_area / M_PI);
+  const double c_ref = ref.stick_radius(state.M);
+  // In elements of side h, or in widths of the ring that holds the exact stick radius.
+  double unit = grid.h;
+  if (axisym)
+    for (int i = 0; i < grid.size(); ++i)
+      if (grid.r_inner[i] <= c_ref && c_ref <= grid.r_outer[i]) unit = grid.r_outer[i] - grid.r_inner[i];
+  log << std::setprecision(6) << "    stick radius " << std::setw(12) << c_num / ref.a << " a     exact "
+      << std::setw(12) << c_ref / ref.a << " a     difference " << std::showpos << std::setprecision(3)
+      << (c_num - c_ref) / unit << std::noshowpos << (axisym ? " ring widths\n" : " elements\n");
+}
+
+// The log's closing lines: the final state, and the closed-form reference for Hertz contacts.
+void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation& sim, double dissipation) {
+  const ContactGrid& grid = sim.grid();
+  const ContactState& state = sim.state();
+  double stick_area = 0.0;
+  for (int k = 0; k < grid.size(); ++k)
+    if (!state.slip[k]) stick_area += grid.area[k];
+  log << std::setprecision(6) << "  final: M = " << state.M << " N*m, twist = " << state.motion.twist
+      << " rad, stick fraction " << stick_area / grid.area.sum() << ", dissipation " << dissipation << " J\n";
+  const std::optional<SceneReference> ref = scene.contact.hertz ? scene_reference(scene) : std::nullopt;
+  if (ref) print_reference(log, *ref, sim, stick_area);
+}
+
+}  // namespace
+
+RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
+  Simulation sim(scene);
+  const ContactGrid& grid = sim.grid();
+  const std::vector<Column> columns = series_columns(static_cast<int>(grid.region_area.size()));
+  const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
+  const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
+  const std::vector<std::string> left_out = left_out_parts(scene, sim);
+  const Attributes attrs = run_attributes(scene, sim, left_out);
+  std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
+      [&] { return std::make_unique<Hdf5Recorder>(h5, columns, grid, FieldsRequest{scene.output.traction, scene.output.state}, attrs); },
+      opt.hdf5_path.empty() && !scene.output.file.empty(), scene.output.file_mark, "output.file");
+  std::unique_ptr<CsvRecorder> csv_rec = open_output([&] { return std::make_unique<CsvRecorder>(csv, columns); },
+                                                     opt.csv_path.empty() && !scene.output.csv.empty(),
+                                                     scene.output.csv_mark, "output.csv");
+  if (!opt.quiet) print_header(log, scene, sim, left_out);
+
+  StepRecorder record(scene, grid, *hdf5, *csv_rec);
+  std::string stop_message;
+  const RunStatus status = sim.run(std::ref(record), opt.interrupted, stop_message);
+  hdf5->close();
+  csv_rec->close();
+  if (status != RunStatus::done) {
+    err << "torslip: " << stop_message << "\n";
+    return status;
+  }
+  if (opt.quiet) return RunStatus::done;
+  print_summary(log, scene, sim, record.dissipation());
+  log << "  wrote " << h5 << " and " << csv << "\n";
+  return RunStatus::done;
+}
+
+}  // namespace torslip
