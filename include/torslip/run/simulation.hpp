@@ -68,7 +68,7 @@ class Simulation {
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
   // and, when it is not RunStatus::done, a message saying where and why.
   RunStatus run(const std::function<void(const StepData&)>& on_step, const std::function<bool()>& interrupted,
-          std::string& message);
+                std::string& message);
   const ContactState& state() const { return state_; }
 
  private:
