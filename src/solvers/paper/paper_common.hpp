@@ -1,4 +1,4 @@
-// Pieces shared by the paper-lp and paper-nlp solvers (private to src/solvers/).
+// Pieces shared by the paper-lp and paper-nlp solvers (private to src/solvers/paper/).
 #pragma once
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
