@@ -10,7 +10,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -20,45 +19,6 @@
 #include "torslip/solvers/problem.hpp"
 
 namespace torslip {
-
-RingProblem::RingProblem(const Rings& r, double c) : rings(r), compliance(c), C(ring_influence(r, c)) {
-  const int n = r.size();
-  g = r.friction.cwiseProduct(r.P);
-  bound = g.cwiseQuotient(r.area);
-  rho.resize(n);
-  double self = 0.0;
-  for (int i = 0; i < n; ++i) {
-    rho[i] = r.area[i] / C(i, i);
-    self += C(i, i) / r.area[i];
-  }
-  rho_mean = n / self;
-  radius = std::sqrt(g.dot(r.r.cwiseProduct(r.r)) / g.sum());
-  lever = g.dot(r.r);
-  max_moment = bound.dot(r.moment);  // = Σ g_i r_i: r_i is the moment radius m_i / area_i
-}
-
-Residual ring_residual(const RingProblem& p, const Eigen::VectorXd& tau_old, const Eigen::VectorXd& tau,
-                       double dtheta, Control control, double target, double twist_old,
-                       Eigen::VectorXd* slip_out) {
-  const int n = p.size();
-  Eigen::VectorXd s = dtheta * p.rings.r - p.C * (tau - tau_old);
-  Residual res;
-  const double g_mean = p.g.mean();
-  for (int i = 0; i < n; ++i) {
-    const double t = p.bound[i];
-    res.cone = std::max(res.cone, std::max(std::abs(tau[i]) - t, 0.0) / t);
-    const double z = std::clamp(tau[i] + s[i] / p.C(i, i), -t, t);
-    res.complementarity = std::max(res.complementarity, p.rings.area[i] * std::abs(tau[i] - z) / g_mean);
-  }
-  res.force = 0.0;  // a circumferential traction on rings has no resultant force
-  if (control == Control::moment)
-    res.moment = std::abs(tau.dot(p.rings.moment) - target) / p.lever;
-  else
-    res.moment = std::abs(twist_old + dtheta - target) * p.radius * p.rho_mean / g_mean;
-  if (!std::isfinite(res.cone + res.complementarity + res.moment)) res.cone = std::numeric_limits<double>::infinity();
-  if (slip_out) *slip_out = std::move(s);
-  return res;
-}
 
 namespace {
 
@@ -74,6 +34,15 @@ class AxisymSolver final : public StepSolver {
   // rings' system is singular.
   bool solve_set(const Eigen::VectorXi& state, const Eigen::VectorXd& tau_old, Control control,
                  double target, double dtheta_fixed, Eigen::VectorXd& tau, double& dtheta) const;
+  // The stages of solve: the next active set, the fix of a set with no stick ring under moment
+  // control, and the step's report and end state.
+  enum class Stop { none, stalled, singular };
+  bool next_active_set(const Eigen::VectorXd& tau, const Eigen::VectorXd& s, const std::set<std::vector<int>>& seen,
+                       Eigen::VectorXi& state) const;
+  void keep_one_sticking(const Eigen::VectorXd& tau, const Eigen::VectorXd& s, Eigen::VectorXi& state) const;
+  void report(const Residual& res, int iterations, Stop stop, double dtheta, StepReport& rep) const;
+  void end_state(const ContactState& prev, const Eigen::VectorXd& tau, const Eigen::VectorXd& s, StepReport& rep,
+                 ContactState& next) const;
 
   const RingProblem& p_;
   SolverConfig cfg_;
@@ -143,76 +112,98 @@ StepReport AxisymSolver::solve(const ContactState& prev, const StepTarget& targe
 
   Eigen::VectorXd tau = tau_old, s(n_);
   double dtheta = dtheta_fixed;
-  StepReport rep;
   Residual res = ring_residual(p_, tau_old, tau, dtheta, control, target.value, twist_old, &s);
   std::set<std::vector<int>> seen;
   int it = 0;
-  bool singular = false, stalled = false;
+  Stop stop = Stop::none;
   for (; res.max() > cfg_.tolerance && it < cfg_.max_iterations; ++it) {
-    if (it > 0) {
-      // The next active set from z = τ + s/C_ii (a slip s turned into the traction that causes it).
-      Eigen::VectorXi fresh(n_);
-      int worst = -1;
-      double worst_violation = -1.0;
-      for (int i = 0; i < n_; ++i) {
-        const double z = tau[i] + s[i] / p_.C(i, i);
-        fresh[i] = std::abs(z) > p_.bound[i] ? (z > 0.0 ? 1 : -1) : 0;
-        const double violation = R.area[i] * std::abs(tau[i] - std::clamp(z, -p_.bound[i], p_.bound[i]));
-        if (fresh[i] != state[i] && violation > worst_violation) worst = i, worst_violation = violation;
-      }
-      if (fresh == state) {
-        stalled = true;  // the same set again gives the same solve: rounding keeps it above the tolerance
-        break;
-      }
-      // A set seen before means the iteration cycles: change only the ring that violates most.
-      if (seen.count(std::vector<int>(fresh.data(), fresh.data() + n_)) && worst >= 0) {
-        fresh = state;
-        fresh[worst] = std::abs(tau[worst] + s[worst] / p_.C(worst, worst)) > p_.bound[worst]
-                           ? (tau[worst] + s[worst] / p_.C(worst, worst) > 0.0 ? 1 : -1)
-                           : 0;
-      }
-      state = fresh;
+    if (it > 0 && !next_active_set(tau, s, seen, state)) {
+      stop = Stop::stalled;
+      break;
     }
-    if (control == Control::moment && (state.array() == 0).count() == 0) {
-      // Every ring slipping cannot meet a moment below M_max: keep the ring nearest to sticking.
-      int best = 0;
-      for (int i = 1; i < n_; ++i)
-        if (std::abs(tau[i] + s[i] / p_.C(i, i)) / p_.bound[i] <
-            std::abs(tau[best] + s[best] / p_.C(best, best)) / p_.bound[best])
-          best = i;
-      state[best] = 0;
-    }
+    if (control == Control::moment && (state.array() == 0).count() == 0) keep_one_sticking(tau, s, state);
     seen.insert(std::vector<int>(state.data(), state.data() + n_));
     if (!solve_set(state, tau_old, control, target.value, dtheta_fixed, tau, dtheta)) {
-      singular = true;
+      stop = Stop::singular;
       break;
     }
     res = ring_residual(p_, tau_old, tau, dtheta, control, target.value, twist_old, &s);
     if (!std::isfinite(res.max())) break;
   }
+  StepReport rep;
+  report(res, it, stop, dtheta, rep);
+  end_state(prev, tau, s, rep, next);
+  return rep;
+}
 
-  rep.iterations = it;
+// The next active set from z = τ + s/C_ii (a slip s turned into the traction that causes it);
+// false when it is the same set again, whose solve would be the same (rounding keeps its residual
+// above the tolerance).
+bool AxisymSolver::next_active_set(const Eigen::VectorXd& tau, const Eigen::VectorXd& s,
+                                   const std::set<std::vector<int>>& seen, Eigen::VectorXi& state) const {
+  const Rings& R = p_.rings;
+  Eigen::VectorXi fresh(n_);
+  int worst = -1;
+  double worst_violation = -1.0;
+  for (int i = 0; i < n_; ++i) {
+    const double z = tau[i] + s[i] / p_.C(i, i);
+    fresh[i] = std::abs(z) > p_.bound[i] ? (z > 0.0 ? 1 : -1) : 0;
+    const double violation = R.area[i] * std::abs(tau[i] - std::clamp(z, -p_.bound[i], p_.bound[i]));
+    if (fresh[i] != state[i] && violation > worst_violation) worst = i, worst_violation = violation;
+  }
+  if (fresh == state) return false;
+  // A set seen before means the iteration cycles: change only the ring that violates most.
+  if (seen.count(std::vector<int>(fresh.data(), fresh.data() + n_)) && worst >= 0) {
+    fresh = state;
+    fresh[worst] = std::abs(tau[worst] + s[worst] / p_.C(worst, worst)) > p_.bound[worst]
+                       ? (tau[worst] + s[worst] / p_.C(worst, worst) > 0.0 ? 1 : -1)
+                       : 0;
+  }
+  state = fresh;
+  return true;
+}
+
+// Every ring slipping cannot meet a moment below M_max: keep the ring nearest to sticking.
+void AxisymSolver::keep_one_sticking(const Eigen::VectorXd& tau, const Eigen::VectorXd& s,
+                                     Eigen::VectorXi& state) const {
+  int best = 0;
+  for (int i = 1; i < n_; ++i)
+    if (std::abs(tau[i] + s[i] / p_.C(i, i)) / p_.bound[i] <
+        std::abs(tau[best] + s[best] / p_.C(best, best)) / p_.bound[best])
+      best = i;
+  state[best] = 0;
+}
+
+// The report, with why the iteration stopped short, and the rigid motion: a rotation dθ about
+// the circle's centre.
+void AxisymSolver::report(const Residual& res, int iterations, Stop stop, double dtheta, StepReport& rep) const {
+  rep.iterations = iterations;
   rep.residual = res.max();
   rep.converged = res.max() <= cfg_.tolerance;
   if (!rep.converged) {
     std::ostringstream why;
-    if (singular)
+    if (stop == Stop::singular)
       why << "the stick rings' system is singular";
-    else if (stalled)
+    else if (stop == Stop::stalled)
       why << "the active set repeats with the residual " << res.max() << " above the tolerance " << cfg_.tolerance
           << " (cone " << res.cone << ", complementarity " << res.complementarity << ", moment " << res.moment << ")";
     else if (!std::isfinite(res.max()))
       why << "the iteration produced a non-finite value";
     else
-      why << "residual " << res.max() << " above the tolerance " << cfg_.tolerance << " after " << it
+      why << "residual " << res.max() << " above the tolerance " << cfg_.tolerance << " after " << iterations
           << " iterations " << res.parts();
     rep.why = why.str();
   }
-  // The rigid motion: a rotation dθ about the circle's centre.
+  const Rings& R = p_.rings;
   rep.increment.twist = dtheta;
   rep.increment.dx = dtheta * R.centre.y();
   rep.increment.dy = -dtheta * R.centre.x();
+}
 
+// The rings as the driver's elements (ring_grid): (radial, circumferential) = (x, y).
+void AxisymSolver::end_state(const ContactState& prev, const Eigen::VectorXd& tau, const Eigen::VectorXd& s,
+                             StepReport& rep, ContactState& next) const {
+  const Rings& R = p_.rings;
   next.F = Eigen::VectorXd::Zero(2 * n_);
   next.s = Eigen::VectorXd::Zero(2 * n_);
   next.slip.resize(n_);
@@ -225,10 +216,9 @@ StepReport AxisymSolver::solve(const ContactState& prev, const StepTarget& targe
     rep.dissipation += F * s[i];
   }
   next.M = tau.dot(R.moment);
-  next.motion.twist = twist_old + rep.increment.twist;
+  next.motion.twist = prev.motion.twist + rep.increment.twist;
   next.motion.dx = prev.motion.dx + rep.increment.dx;
   next.motion.dy = prev.motion.dy + rep.increment.dy;
-  return rep;
 }
 
 }  // namespace
