@@ -58,7 +58,7 @@ class DenseInfluence final : public InfluenceOperator {
 
 // ---- FFT operator ----
 
-struct FftWorkspace;  // FFTW plans and transform buffers (src/fft_influence.cpp)
+struct FftWorkspace;  // FFTW plans and transform buffers (src/elastic/fft_lattice.hpp)
 
 // u = A q as a zero-padded 2D convolution over the elements' lattice: A depends only on the
 // lattice offset between two elements, so A q is the kernel convolved with q scattered onto the
