@@ -15,14 +15,14 @@ std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem,
                                              const SolverConfig& config,
                                              const Compliance* compliance = nullptr);
 
-// The axisymmetric ring path (include/torslip/axisym.hpp): the same incremental problem for one
+// The axisymmetric ring path (include/torslip/solvers/axisym.hpp): the same incremental problem for one
 // circle in rings, by a primal–dual active set method; state.F holds (0, τ_i area_i) per ring.
 struct RingProblem;
 std::unique_ptr<StepSolver> make_axisym_solver(const RingProblem& problem, const SolverConfig& config);
 
 // The seed paper's procedure: force directions fixed by a pre-processor, the modified linear
 // program (restricted-basis simplex) and the centre-of-rotation iteration; total, moment control
-// only (include/torslip/paper.hpp, docs/THEORY.md).
+// only (include/torslip/solvers/paper.hpp, docs/THEORY.md).
 std::unique_ptr<StepSolver> make_paper_lp_solver(const ContactProblem& problem,
                                                  const SolverConfig& config);
 // The seed paper's nonlinear program (its Section 4), solved by KINSOL from paper-lp's solution

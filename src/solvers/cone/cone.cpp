@@ -23,8 +23,8 @@ ConeSolver::ConeSolver(const ContactProblem& p, const SolverConfig& c, const Com
   set_.Ad0.resize(2 * n_);
   if (compliance && c.nested_start && !p.A.dense() && n_ >= kNestedMin) build_coarse(*compliance);
   if (compliance && c.lattice_preconditioner && !p.A.dense() && n_ > 1) {
-    // A lattice whose periodic symbol rounding left indefinite keeps the diagonal (CG needs a
-    // positive definite preconditioner); none of the grids tried has one.
+    // A lattice whose periodic symbol rounding left indefinite keeps the diagonal: CG needs a
+    // positive definite preconditioner (docs/THEORY.md, "Preconditioner").
     try {
       inverse_ = std::make_unique<LatticeInverse>(p.grid, *compliance);
     } catch (const std::runtime_error&) {

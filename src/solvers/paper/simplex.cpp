@@ -1,4 +1,4 @@
-// Dense-tableau simplex with restricted basis entry (include/torslip/simplex.hpp).
+// Dense-tableau simplex with restricted basis entry (include/torslip/solvers/simplex.hpp).
 #include "torslip/solvers/simplex.hpp"
 
 #include <Eigen/LU>
