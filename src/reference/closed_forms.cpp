@@ -266,6 +266,43 @@ double lubkin_traction(double r, double c, double f, double P, double a) {
   return 2.0 * f * p0 * r / pi * J;
 }
 
+// Solves (f p0/(2G)) [K − E](t) = |γ| for the annulus width t: K − E grows from 0 (t = 0) to
+// +inf (t = a) with d(K − E)/dt = E(k_c)/c. Start: K − E ≈ (π/2) t/a for a thin annulus,
+// c ≈ 4a e^{−(x+1)} for a small stick disc (x = K − E).
+double lubkin_stick_radius_at_twist(double gamma, double f, double P, double a, double G) {
+  const double g = std::abs(gamma);
+  if (g == 0.0) return a;
+  if (std::isinf(g)) return 0.0;
+  const double x = 2.0 * G * g / (f * hertz_peak_pressure(P, a));
+  auto k_minus_e_gap = [a](double t) {
+    if (t <= 0.0) return 0.0;
+    const double c = a - t;
+    return k_minus_e(t * (2.0 * a - t) / (a * a), (c * c) / (a * a));
+  };
+  auto slope = [a](double t) { return edge_ellint_2(t, a) / (a - t); };
+  const double t0 = x < 2.0 ? 2.0 * a * x / pi : a * (1.0 - 4.0 * std::exp(-(x + 1.0)));
+  return a - increasing_root(k_minus_e_gap, slope, x, a, t0);
+}
+
+double lubkin_moment_at_twist(double gamma, double f, double P, double a, double G) {
+  return signed_value(lubkin_moment(lubkin_stick_radius_at_twist(gamma, f, P, a, G), f, P, a), gamma);
+}
+
+// ∫_0^{M(c)} γ_v dM = ∫_c^a γ(s) (8/3) f p0 s² E(k_s) ds, integrated in d = a − s as the moment is.
+double lubkin_cycle_dissipation(double c, double f, double P, double a, double G) {
+  c = std::clamp(c, 0.0, a);
+  if (c == 0.0) return inf;
+  const double t = a - c;
+  const double M = lubkin_moment_gap(t, f, P, a), gamma = lubkin_twist_gap(t, f, P, a, G);
+  const double area = integrate(
+      [&](double d) {
+        const double s = a - d;
+        return lubkin_twist_gap(d, f, P, a, G) * (8.0 / 3.0 * f * hertz_peak_pressure(P, a) * s * s * edge_ellint_2(d, a));
+      },
+      0.0, t, 1e-14);
+  return 4.0 * M * gamma - 8.0 * area;
+}
+
 // ---- Uniform pressure ----
 
 double uniform_max_moment(double f, double P, double a) { return 2.0 * f * P * a / 3.0; }
@@ -295,6 +332,41 @@ double uniform_twist_at_stick_radius(double c, double f, double P, double a, dou
   const double p = P / (pi * a * a);
   // arccosh(a/c) = log1p((a − c + sqrt(a² − c²))/c), exact as c → a.
   return f * p / (2.0 * G) * std::log1p((a - c + std::sqrt((a - c) * (a + c))) / c);
+}
+
+// Jäger's sum of rigid-disc rotations, τ = (2 f p a r/π) ∫_c^a ds/(s sqrt(a² − s²) sqrt(s² − r²)),
+// in closed form; it reaches f p at r = c and vanishes at the centre.
+double uniform_traction(double r, double c, double f, double P, double a) {
+  r = std::abs(r);
+  if (r > a) return 0.0;  // the uniform pressure holds up to the rim itself
+  const double p = P / (pi * a * a);
+  if (r >= c) return f * p;
+  return 2.0 * f * p / pi *
+         std::atan(r * std::sqrt(std::max((a - c) * (a + c), 0.0)) / (a * std::sqrt((c - r) * (c + r))));
+}
+
+// arccosh(a/c) = x = 2Gγ/(f p): sin φ = tanh x, so φ = atan(sinh x) and c = a cos φ = a/cosh x.
+double uniform_stick_radius_at_twist(double gamma, double f, double P, double a, double G) {
+  const double p = P / (pi * a * a), x = 2.0 * G * std::abs(gamma) / (f * p);
+  return a / std::cosh(x);
+}
+
+double uniform_moment_at_twist(double gamma, double f, double P, double a, double G) {
+  const double p = P / (pi * a * a), x = 2.0 * G * std::abs(gamma) / (f * p);
+  return signed_value(uniform_moment_angle(std::atan(std::sinh(x)), f, P, a), gamma);
+}
+
+// In φ = arccos(c/a): ∫_0^{M} γ_v dM = ∫_0^φ (f p/(2G)) artanh(sin ψ) (8 f p a³/3) cos²ψ dψ.
+double uniform_cycle_dissipation(double c, double f, double P, double a, double G) {
+  c = std::clamp(c, 0.0, a);
+  if (c == 0.0) return inf;
+  const double phi = 2.0 * std::asin(std::sqrt((a - c) / (2.0 * a)));
+  const double p = P / (pi * a * a), scale = 8.0 * f * p * a * a * a / 3.0;
+  const double M = uniform_moment_angle(phi, f, P, a), gamma = f * p / (2.0 * G) * std::atanh(std::sin(phi));
+  const double area = integrate(
+      [&](double psi) { const double k = std::cos(psi); return f * p / (2.0 * G) * std::atanh(std::sin(psi)) * scale * k * k; },
+      0.0, phi, 1e-14);
+  return 4.0 * M * gamma - 8.0 * area;
 }
 
 // ---- Masing / Jäger ----
@@ -348,6 +420,13 @@ double MasingMemory::twist(double M) {
   M_ = M;
   gamma_ = turns_.empty() ? virgin_(M) : masing_branch(virgin_, turns_.back().M, turns_.back().gamma, M);
   return gamma_;
+}
+
+std::vector<double> MasingMemory::turning_points() const {
+  std::vector<double> out;
+  out.reserve(turns_.size());
+  for (const Turn& t : turns_) out.push_back(t.M);
+  return out;
 }
 
 }  // namespace torslip::reference

@@ -15,6 +15,7 @@
 #include "torslip/elastic/influence.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/output/recorders.hpp"
+#include "torslip/output/reference_group.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
@@ -370,6 +371,7 @@ int run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log
   const int status = sim.run(record, opt.interrupted, stop_message);
   hdf5.close();
   csv_rec.close();
+  write_reference_group(h5, scene, targets);
 
   if (status != exit_done) {
     err << "torslip: " << stop_message << "\n";

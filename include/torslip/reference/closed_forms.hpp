@@ -28,6 +28,13 @@ double lubkin_twist_at_stick_radius(double c, double f, double P, double a, doub
 // Circumferential traction at radius r for stick radius c (Pa): f p(r) in the slip annulus,
 // (2 f p0 r/π) ∫_c^a E(k_s) ds / (s sqrt(s² − r²)) in the stick disc.
 double lubkin_traction(double r, double c, double f, double P, double a);
+// Inverse of the twist: the stick radius for the twist |γ| (a at 0, → 0 as |γ| → ∞).
+double lubkin_stick_radius_at_twist(double gamma, double f, double P, double a, double G);
+// Moment for twist γ on first loading (odd in γ, → ±M_max as |γ| → ∞).
+double lubkin_moment_at_twist(double gamma, double f, double P, double a, double G);
+// Dissipation per cycle between ±M(c), from the stick radius c at the amplitude:
+// W = 4 M γ − 8 ∫_c^a γ(s) |dM/ds| ds, the cycle_dissipation without inverting M; +inf at c = 0.
+double lubkin_cycle_dissipation(double c, double f, double P, double a, double G);
 
 // ---- Uniform pressure p = P/(πa²) on a circle ----
 double uniform_max_moment(double f, double P, double a);  // 2 f P a / 3
@@ -36,6 +43,11 @@ double uniform_stick_radius(double M, double f, double P, double a);
 // (f p/(2G)) arccosh(a/c), odd in M; ±inf at |M| ≥ M_max.
 double uniform_twist(double M, double f, double P, double a, double G);
 double uniform_twist_at_stick_radius(double c, double f, double P, double a, double G);
+// f p in the slip annulus, (2 f p/π) arctan(r sqrt(a² − c²)/(a sqrt(c² − r²))) in the stick disc.
+double uniform_traction(double r, double c, double f, double P, double a);
+double uniform_stick_radius_at_twist(double gamma, double f, double P, double a, double G);  // a/cosh(2Gγ/(fp))
+double uniform_moment_at_twist(double gamma, double f, double P, double a, double G);
+double uniform_cycle_dissipation(double c, double f, double P, double a, double G);
 
 // ---- Masing's rule with Jäger's memory (any odd virgin curve γ_v(M)) ----
 // Twist along a branch that started at the reversal (M_r, γ_r): γ_r ± 2 γ_v(|M − M_r|/2).
@@ -50,6 +62,9 @@ class MasingMemory {
  public:
   explicit MasingMemory(std::function<double(double)> virgin);
   double twist(double M);  // advances to M, returns the twist
+  // The turning points still remembered, oldest first: with the current M they give the
+  // superposition M_1, then each half-span (M_{i+1} − M_i)/2 with the factor 2 (Jäger).
+  std::vector<double> turning_points() const;
 
  private:
   std::function<double(double)> virgin_;
