@@ -1,15 +1,16 @@
-// Test helper: runs a scene through the library (no files) and returns the per-step series.
+// Test helper: runs a scene through Simulation::run, as `torslip run` does (no files), and keeps
+// the per-step series; the seed paper's sphere pair from tests/fixtures/spheres.yaml and its
+// closed-form solution.
 #pragma once
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "torslip/input/scene.hpp"
-#include "torslip/elastic/influence.hpp"
-#include "torslip/history/history.hpp"
-#include "torslip/reference/closed_forms.hpp"
+#include "fixtures.hpp"
 #include "torslip/geometry/grid.hpp"
-#include "torslip/solvers/factories.hpp"
+#include "torslip/input/scene.hpp"
+#include "torslip/reference/closed_forms.hpp"
+#include "torslip/run/simulation.hpp"
 #include "torslip/solvers/problem.hpp"
 
 namespace torslip::testing {
@@ -21,66 +22,74 @@ struct StepRow {
 };
 
 struct SceneRun {
-  SceneConfig scene;
-  std::unique_ptr<ContactGrid> grid;
-  std::unique_ptr<DenseInfluence> A;
-  std::unique_ptr<ContactProblem> problem;
-  std::vector<StepRow> rows;
-  ContactState state;
+  std::unique_ptr<Simulation> sim;
+  const ContactGrid* grid = nullptr;
+  const ContactProblem* problem = nullptr;  // nullptr on the ring path
+  std::vector<StepRow> rows;  // one per finished step, then one with converged = false if a step failed
+  ContactState state;         // after the last finished step
+  int status = -1;            // Simulation::run's exit status
+  std::string message;
 };
 
-inline std::unique_ptr<SceneRun> run_scene_text(const std::string& yaml) {
+inline std::unique_ptr<SceneRun> simulate(const SceneConfig& scene) {
   auto r = std::make_unique<SceneRun>();
-  r->scene = parse_scene(yaml, "test.yaml");
-  r->grid = std::make_unique<ContactGrid>(build_grid(r->scene));
-  r->A = std::make_unique<DenseInfluence>(*r->grid, pair_compliance(r->scene.body1, r->scene.body2));
-  r->problem = std::make_unique<ContactProblem>(*r->grid, *r->A);
-  auto solver = make_cone_solver(*r->problem, r->scene.solver);
-  r->state = ContactState::unloaded(r->grid->size());
-  for (const Target& t : expand_history(r->scene.history)) {
-    ContactState next;
-    const StepReport rep = solver->solve(r->state, {r->scene.history.control, t.value}, next);
-    StepRow row;
-    row.target = t.value;
-    row.converged = rep.converged;
-    row.residual = rep.residual;
-    row.iterations = rep.iterations;
-    if (!rep.converged) {
-      r->rows.push_back(row);
-      break;
-    }
-    r->state = std::move(next);
-    row.M = r->state.M;
-    row.twist = r->state.motion.twist;
-    row.dx = r->state.motion.dx;
-    row.dy = r->state.motion.dy;
-    for (int k = 0; k < r->grid->size(); ++k)
-      if (!r->state.slip[k]) row.stick_area += r->grid->area[k];
-    row.dissipation = (r->rows.empty() ? 0.0 : r->rows.back().dissipation) + rep.dissipation;
-    r->rows.push_back(row);
+  r->sim = std::make_unique<Simulation>(scene);
+  r->grid = &r->sim->grid();
+  r->problem = r->sim->problem();
+  const ContactGrid& g = *r->grid;
+  r->status = r->sim->run(
+      [&](const StepData& d) {
+        StepRow row;
+        row.target = d.target.value;
+        row.converged = true;
+        row.residual = d.residual;
+        row.iterations = d.iterations;
+        row.M = d.state->M;
+        row.twist = d.state->motion.twist;
+        row.dx = d.state->motion.dx;
+        row.dy = d.state->motion.dy;
+        for (int k = 0; k < g.size(); ++k)
+          if (!d.state->slip[k]) row.stick_area += g.area[k];
+        row.dissipation = d.dissipation;
+        r->rows.push_back(row);
+      },
+      nullptr, r->message);
+  if (r->status != exit_done) {
+    StepRow failed;
+    if (r->rows.size() < r->sim->targets().size()) failed.target = r->sim->targets()[r->rows.size()].value;
+    r->rows.push_back(failed);
   }
+  r->state = r->sim->state();
   return r;
 }
 
-// The seed paper's sphere pair (spheres_scene) and its closed-form solution: G is one body's
-// shear modulus, the twists are those of the pair.
+// The seed paper's sphere pair with n elements across and `history`, solved by the cone solver on
+// the assembled operator (as the tests were calibrated; `auto` would take FFT products above 200
+// elements).
+inline SceneConfig spheres(int n, HistoryConfig history) {
+  SceneConfig s = fixture_scene("spheres.yaml");
+  s.grid.n = n;
+  s.history = std::move(history);
+  s.solver.method = Method::cone;
+  s.solver.operator_kind = OperatorChoice::dense;
+  s.solver.tolerance = 1.0e-10;
+  return s;
+}
+
+// The sphere pair's closed-form solution: G is one body's shear modulus, the twists are those of
+// the pair.
 struct Spheres {
   double f = 0.1, P = 9600.0, G = 207.0e9 / 2.6, a = 0.0;
   Spheres() {
-    BodyConfig b{false, 207.0e9, 0.3, {}};
-    a = hertz_spheres(b, b, 0.025, 0.025, P).a;
+    const SceneConfig s = fixture_scene("spheres.yaml");
+    f = *s.friction;
+    P = s.contact.hertz->P;
+    G = s.body1.shear_modulus();
+    a = hertz_spheres(s.body1, s.body2, s.contact.hertz->R1, s.contact.hertz->R2, P).a;
   }
   double Gpair() const { return G / 2.0; }
   double Mmax() const { return reference::lubkin_max_moment(f, P, a); }
   double twist(double M) const { return reference::lubkin_twist(M, f, P, a, Gpair()); }
 };
-
-// The seed paper's sphere pair with a given grid and history block.
-inline std::string spheres_scene(int n, const std::string& history, const std::string& body2 = "{E: 207.0e9, nu: 0.3}") {
-  return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - " + body2 +
-         "\nfriction: 0.1\ncontact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\n"
-         "grid: {n: " + std::to_string(n) + "}\nhistory:\n" + history +
-         "solver: {method: cone, tolerance: 1.0e-10}\n";
-}
 
 }  // namespace torslip::testing

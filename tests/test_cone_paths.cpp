@@ -5,6 +5,9 @@
 #include <iostream>
 
 #include "scene_runner.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/solvers/factories.hpp"
 
 using namespace torslip;
 
@@ -25,24 +28,7 @@ class ProductsOnly final : public InfluenceOperator {
 TEST(ConePaths, DirectAndProjectedCgGiveTheSameSeries) {
   // Loading, unloading past zero and a reload, on a disconnected two-region contact whose centre
   // of rotation moves.
-  const std::string yaml = R"(bodies:
-  - {E: 207.0e9, nu: 0.3}
-  - {E: 207.0e9, nu: 0.3}
-friction: 0.12
-contact:
-  regions:
-    - {shape: rectangle, center: [-0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 140.0e6}}
-    - {shape: circle, center: [0.02, 0.004], radius: 0.008, pressure: {hertz: {p0: 100.0e6}}}
-grid: {h: 0.002}
-history:
-  control: moment
-  segments:
-    - ramp: {to: 50.0, steps: 3}
-    - ramp: {to: -30.0, steps: 3}
-    - ramp: {to: 20.0, steps: 2}
-solver: {method: cone, tolerance: 1.0e-10}
-)";
-  const SceneConfig sc = parse_scene(yaml, "t.yaml");
+  const SceneConfig sc = torslip::testing::fixture_scene("two_regions.yaml");
   const ContactGrid grid = build_grid(sc);
   const DenseInfluence A(grid, pair_compliance(sc.body1, sc.body2));
   const ProductsOnly B(A);
@@ -66,9 +52,8 @@ TEST(ConePaths, FftAndDenseOperatorsGiveTheSameSeries) {
   // The Lubkin ramp with an unloading, once with the assembled matrix (Cholesky) and once with
   // FFT products (projected CG, preconditioned by the diagonal and by the lattice inverse): the
   // same series to 1e-10 relative.
-  const std::string yaml = torslip::testing::spheres_scene(
-      16, "  control: moment\n  segments:\n    - ramp: {to: 0.4, steps: 4}\n    - ramp: {to: -0.2, steps: 3}\n");
-  const SceneConfig sc = parse_scene(yaml, "t.yaml");
+  using namespace torslip::testing;
+  const SceneConfig sc = spheres(16, moments({ramp(0.4, 4), ramp(-0.2, 3)}));
   const ContactGrid grid = build_grid(sc);
   const Compliance c = pair_compliance(sc.body1, sc.body2);
   const DenseInfluence A(grid, c);
@@ -102,9 +87,7 @@ TEST(ConePaths, LatticePreconditionerKeepsCgIterationsFromGrowing) {
   // the same twist.
   std::vector<double> lattice_its, diagonal_its;
   for (const int n : {32, 64, 128}) {
-    SceneConfig sc = parse_scene(torslip::testing::spheres_scene(n, "  control: moment\n  segments:\n"
-                                                                 "    - ramp: {to: 0.26, steps: 1}\n"),
-                                 "t.yaml");
+    SceneConfig sc = torslip::testing::spheres(n, torslip::testing::moments({torslip::testing::ramp(0.26, 1)}));
     sc.solver.nested_start = false;
     const ContactGrid grid = build_grid(sc);
     const Compliance c = pair_compliance(sc.body1, sc.body2);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "scene_runner.hpp"
 #include "torslip/reference/closed_forms.hpp"
@@ -11,21 +10,6 @@
 using namespace torslip;
 using namespace torslip::testing;
 
-namespace {
-
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-std::string moment_history(const std::string& segments) {
-  return "  control: moment\n  segments:\n" + segments;
-}
-
-}  // namespace
 
 class MasingBranches : public ::testing::TestWithParam<double> {};
 
@@ -35,9 +19,7 @@ TEST_P(MasingBranches, UnloadingAndReloadingFollowMasingWithinTheGridError) {
   const double gs = sp.twist(Ms);
   double previous = 1.0;
   for (int n : {10, 16, 24}) {
-    auto r = run_scene_text(spheres_scene(
-        n, moment_history("    - ramp: {to: " + num(Ms) + ", steps: 6}\n    - ramp: {to: " + num(-Ms) +
-                          ", steps: 12}\n    - ramp: {to: " + num(Ms) + ", steps: 12}\n")));
+    auto r = simulate(spheres(n, moments({ramp(Ms, 6), ramp(-Ms, 12), ramp(Ms, 12)})));
     ASSERT_EQ(r->rows.size(), 30u);
     double err = 0.0;
     for (std::size_t i = 6; i < 30; ++i) {
@@ -66,9 +48,7 @@ TEST(Hysteresis, DissipationPerCycleIsTheLoopAreaAndConvergesToTheClosedForm) {
   double previous = 1.0;
   for (int n : {10, 16, 24}) {
     // First loading, then one full cycle M* -> -M* -> M*.
-    auto r = run_scene_text(spheres_scene(
-        n, moment_history("    - ramp: {to: " + num(Ms) + ", steps: 10}\n    - ramp: {to: " + num(-Ms) +
-                          ", steps: 40}\n    - ramp: {to: " + num(Ms) + ", steps: 40}\n")));
+    auto r = simulate(spheres(n, moments({ramp(Ms, 10), ramp(-Ms, 40), ramp(Ms, 40)})));
     ASSERT_EQ(r->rows.size(), 90u);
     double area = 0.0;
     for (std::size_t i = 10; i < 90; ++i)
@@ -89,13 +69,8 @@ TEST(Hysteresis, AnInnerLoopIsForgottenWhenTheBranchReachesItsTurningPoint) {
   const Spheres sp;
   const double M1 = 0.6 * sp.Mmax(), M2 = 0.1 * sp.Mmax(), M3 = 0.4 * sp.Mmax(), M4 = 0.8 * sp.Mmax();
   const int n = 16;
-  auto looped = run_scene_text(spheres_scene(
-      n, moment_history("    - ramp: {to: " + num(M1) + ", steps: 6}\n    - ramp: {to: " + num(M2) +
-                        ", steps: 5}\n    - ramp: {to: " + num(M3) + ", steps: 3}\n    - ramp: {to: " +
-                        num(M1) + ", steps: 2}\n    - ramp: {to: " + num(M4) + ", steps: 2}\n")));
-  auto straight = run_scene_text(spheres_scene(
-      n, moment_history("    - ramp: {to: " + num(M1) + ", steps: 6}\n    - ramp: {to: " + num(M4) +
-                        ", steps: 2}\n")));
+  auto looped = simulate(spheres(n, moments({ramp(M1, 6), ramp(M2, 5), ramp(M3, 3), ramp(M1, 2), ramp(M4, 2)})));
+  auto straight = simulate(spheres(n, moments({ramp(M1, 6), ramp(M4, 2)})));
   ASSERT_TRUE(looped->rows.back().converged && straight->rows.back().converged);
   const double g4 = straight->rows.back().twist;
   // Up to the step-size dependence of the discrete path (see the loop-closure test).
@@ -110,9 +85,7 @@ TEST(Hysteresis, AnInnerLoopIsForgottenWhenTheBranchReachesItsTurningPoint) {
 
 TEST(Hysteresis, TwistControlPassesGrossSlipAndTheMomentLevelsOffAtTheMaximum) {
   const int n = 16;
-  auto r = run_scene_text(spheres_scene(
-      n, "  control: twist\n  segments:\n    - ramp: {to: 0.02, steps: 10}\n    - ramp: {to: 0.2, steps: 3}\n"
-         "    - ramp: {to: 0.0, steps: 4}\n"));
+  auto r = simulate(spheres(n, twists({ramp(0.02, 10), ramp(0.2, 3), ramp(0.0, 4)})));
   ASSERT_EQ(r->rows.size(), 17u);
   for (const StepRow& row : r->rows) ASSERT_TRUE(row.converged);
   const double Mmax = r->problem->max_moment;
@@ -127,9 +100,7 @@ TEST(Hysteresis, TwistControlPassesGrossSlipAndTheMomentLevelsOffAtTheMaximum) {
 TEST(Hysteresis, TenCyclesAtNinetyPercentShowNoDrift) {
   const Spheres sp;
   const double Ms = 0.9 * sp.Mmax();
-  auto r = run_scene_text(spheres_scene(
-      12, "  control: moment\n  segments:\n    - cycle: {amplitude: " + num(Ms) +
-              ", cycles: 10, steps_per_cycle: 24, shape: triangle}\n"));
+  auto r = simulate(spheres(12, moments({cycle(Ms, 10, 24, SegmentConfig::Wave::triangle)})));
   ASSERT_EQ(r->rows.size(), 240u);
   // Turning points at i = 6 + 24 j (positive) and 18 + 24 j (negative); every cycle after the
   // first repeats the second's.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "scene_runner.hpp"
 #include "solvers/cone/coarse_grid.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/elastic/influence.hpp"
@@ -15,87 +16,55 @@
 #include "torslip/solvers/problem.hpp"
 
 using namespace torslip;
+using namespace torslip::testing;
 
 namespace {
 
-// Two disconnected regions, one with a Hertz pressure, on a lattice whose 2×2 blocks are cut by
-// both boundaries.
-const char* kTwoRegions = R"(bodies:
-  - {E: 207.0e9, nu: 0.3}
-  - {E: 207.0e9, nu: 0.3}
-friction: 0.12
-contact:
-  regions:
-    - {shape: rectangle, center: [-0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 140.0e6}}
-    - {shape: circle, center: [0.02, 0.004], radius: 0.008, pressure: {hertz: {p0: 100.0e6}}}
-grid: {h: 0.0002}
-history:
-  control: moment
-  segments:
-    - ramp: {to: 50.0, steps: 1}
-    - ramp: {to: -30.0, steps: 2}
-solver: {method: cone, operator: fft, tolerance: 1.0e-10}
-)";
+// Two disconnected regions, one with a Hertz pressure (tests/fixtures/two_regions.yaml), on a
+// lattice of 0.2 mm whose 2×2 blocks are cut by both boundaries, with FFT products.
+SceneConfig two_regions(HistoryConfig history) {
+  SceneConfig s = fixture_scene("two_regions.yaml");
+  s.grid.h = 0.0002;
+  s.history = std::move(history);
+  s.solver.operator_kind = OperatorChoice::fft;
+  return s;
+}
 
-// The seed paper's spheres, 110 elements across (9 500 elements): loaded in one step from the
-// unloaded state, unloaded past zero, reloaded.
-const char* kSpheres = R"(bodies:
-  - {E: 207.0e9, nu: 0.3}
-  - {E: 207.0e9, nu: 0.3}
-friction: 0.1
-contact:
-  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}
-grid: {n: 110}
-history:
-  control: moment
-  segments:
-    - ramp: {to: 0.26, steps: 1}
-    - ramp: {to: -0.2, steps: 2}
-    - ramp: {to: 0.1, steps: 1}
-solver: {method: cone, operator: fft, tolerance: 1.0e-10}
-)";
-
-// The scene with its history section (from "  control:" to "solver:") replaced; an empty string
-// when the scene has no such section.
-std::string with_history(const std::string& yaml, const std::string& history) {
-  const auto from = yaml.find("  control:"), to = yaml.find("solver:");
-  if (from == std::string::npos || to == std::string::npos || to < from) return {};
-  std::string out = yaml;
-  out.replace(from, to - from, history);
-  return out;
+// The seed paper's spheres, 110 elements across (9 500 elements), with FFT products.
+SceneConfig spheres_110(HistoryConfig history) {
+  SceneConfig s = spheres(110, std::move(history));
+  s.solver.operator_kind = OperatorChoice::fft;
+  return s;
 }
 
 struct Series {
+  std::unique_ptr<Simulation> sim;
   std::vector<ContactState> states;
   std::vector<int> iterations;
 };
 
-// Runs the scene's history with the nested start (the solver is given the compliance) or
-// without it.
-Series run(const SceneConfig& sc, const ContactProblem& problem, const Compliance* compliance) {
-  auto solver = make_cone_solver(problem, sc.solver, compliance);
+// Runs the scene through Simulation::run with the nested start (and the lattice preconditioner
+// it comes with) or with neither, each step solved as it stands (no splitting).
+Series run(SceneConfig sc, bool nested) {
+  sc.solver.nested_start = sc.solver.lattice_preconditioner = nested;
+  sc.solver.max_bisections = 0;
   Series out;
-  ContactState state = ContactState::unloaded(problem.size());
-  for (const Target& t : expand_history(sc.history)) {
-    ContactState next;
-    const StepReport r = solver->solve(state, {sc.history.control, t.value}, next);
-    EXPECT_TRUE(r.converged) << r.why;
-    if (!r.converged) break;
-    state = next;
-    out.states.push_back(state);
-    out.iterations.push_back(r.iterations);
-  }
+  out.sim = std::make_unique<Simulation>(sc);
+  std::string message;
+  const int status = out.sim->run(
+      [&](const StepData& d) {
+        out.states.push_back(*d.state);
+        out.iterations.push_back(d.iterations);
+      },
+      nullptr, message);
+  EXPECT_EQ(status, exit_done) << message;
   return out;
 }
 
-void expect_same_series(const char* yaml, int min_elements) {
-  const SceneConfig sc = parse_scene(yaml, "t.yaml");
-  const ContactGrid grid = build_grid(sc);
-  ASSERT_GE(grid.size(), min_elements);  // large enough for the nested start
-  const Compliance c = pair_compliance(sc.body1, sc.body2);
-  const FftInfluence A(grid, c);
-  const ContactProblem p(grid, A);
-  const Series nested = run(sc, p, &c), plain = run(sc, p, nullptr);
+void expect_same_series(const SceneConfig& sc, int min_elements) {
+  ASSERT_GE(build_grid(sc).size(), min_elements);  // large enough for the nested start
+  const Series nested = run(sc, true), plain = run(sc, false);
+  const ContactProblem& p = *nested.sim->problem();
   ASSERT_EQ(nested.states.size(), plain.states.size());
   ASSERT_FALSE(nested.states.empty());
   for (std::size_t i = 0; i < nested.states.size(); ++i) {
@@ -113,7 +82,7 @@ void expect_same_series(const char* yaml, int min_elements) {
 }  // namespace
 
 TEST(Coarsen, KeepsTheLoadsAndPutsEachElementInItsBlock) {
-  const SceneConfig sc = parse_scene(kTwoRegions, "t.yaml");
+  const SceneConfig sc = two_regions(moments({ramp(50.0, 1), ramp(-30.0, 2)}));
   const ContactGrid fine = build_grid(sc);
   const CoarseGrid cg = coarsen(fine);
   const ContactGrid& c = cg.grid;
@@ -142,26 +111,23 @@ TEST(Coarsen, KeepsTheLoadsAndPutsEachElementInItsBlock) {
   }
 }
 
-TEST(NestedStart, SameSeriesUnderMomentControlWithUnloading) { expect_same_series(kSpheres, 8000); }
+// Loaded in one step from the unloaded state, unloaded past zero, reloaded.
+TEST(NestedStart, SameSeriesUnderMomentControlWithUnloading) {
+  expect_same_series(spheres_110(moments({ramp(0.26, 1), ramp(-0.2, 2), ramp(0.1, 1)})), 8000);
+}
 
-TEST(NestedStart, SameSeriesOnTwoRegionsWithPartBlocks) { expect_same_series(kTwoRegions, 8000); }
+TEST(NestedStart, SameSeriesOnTwoRegionsWithPartBlocks) {
+  expect_same_series(two_regions(moments({ramp(50.0, 1), ramp(-30.0, 2)})), 8000);
+}
 
 // Under twist control an unloading step of 3e-5 rad puts every element of this contact in
 // reverse slip at the plain start; the solver starts from the elastic predictor there, and
 // without it the step stalled at the iteration limit (the driver had to bisect it).
 TEST(NestedStart, TwistReversalOnTwoRegions) {
-  const std::string yaml = with_history(kTwoRegions,
-                                        "  control: twist\n  segments:\n    - ramp: {to: 4.0e-5, steps: 1}\n"
-                                        "    - ramp: {to: -2.0e-5, steps: 2}\n");
-  ASSERT_FALSE(yaml.empty());
-  expect_same_series(yaml.c_str(), 8000);
+  expect_same_series(two_regions(twists({ramp(4.0e-5, 1), ramp(-2.0e-5, 2)})), 8000);
 }
 
 TEST(NestedStart, SameSeriesUnderTwistControl) {
   // Loading, then unloading part of the way (0.0015 rad is below the 0.0021 rad of 0.26 N*m).
-  const std::string yaml = with_history(kSpheres,
-                                        "  control: twist\n  segments:\n    - ramp: {to: 0.0015, steps: 1}\n"
-                                        "    - ramp: {to: 0.0012, steps: 1}\n");
-  ASSERT_FALSE(yaml.empty());
-  expect_same_series(yaml.c_str(), 8000);
+  expect_same_series(spheres_110(twists({ramp(0.0015, 1), ramp(0.0012, 1)})), 8000);
 }

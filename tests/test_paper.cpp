@@ -9,7 +9,9 @@
 #include "torslip/solvers/simplex.hpp"
 
 using namespace torslip;
-using torslip::testing::run_scene_text;
+using torslip::testing::moments;
+using torslip::testing::simulate;
+using torslip::testing::table;
 
 namespace {
 
@@ -26,17 +28,15 @@ Solved solve_with(StepSolver& s, const ContactProblem& p, double M) {
   return out;
 }
 
-const std::string one_step_03 = "  control: moment\n  segments:\n    - table: {values: [0.3]}\n";
+// The sphere pair on 10 elements across, loaded in one step to 0.3 N·m.
+SceneConfig sphere_at_03() { return torslip::testing::spheres(10, moments({table({0.3})})); }
 
-// The two squares of configs/paper/two_squares.yaml (centres ±22.5 mm: a 30 mm gap).
-std::string squares_scene(int n) {
-  return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.12\n"
-         "contact:\n  regions:\n"
-         "    - {shape: rectangle, center: [-0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 140.0e6}}\n"
-         "    - {shape: rectangle, center: [0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 70.0e6}}\n"
-         "grid: {n: " + std::to_string(n) + "}\n"
-         "history:\n  control: moment\n  segments:\n    - table: {values: [33, 44, 55, 66, 77, 87]}\n"
-         "solver: {method: cone, tolerance: 1.0e-10}\n";
+// The two squares of configs/paper/two_squares.yaml (centres ±22.5 mm: a 30 mm gap) on 20
+// elements across, moments 33 … 87 N·m (tests/fixtures/two_squares.yaml), on the assembled operator.
+SceneConfig squares_scene() {
+  SceneConfig s = torslip::testing::fixture_scene("two_squares.yaml");
+  s.solver.operator_kind = OperatorChoice::dense;
+  return s;
 }
 
 }  // namespace
@@ -130,7 +130,7 @@ TEST(RestrictedSimplex, SolvesSmallProgramsToKnownOptima) {
 
 // (iii) The seed paper's sphere example on the same grid as the cone solver (n = 10: 88 elements).
 TEST(PaperLp, SphereAgreesWithConeOnTheSameGrid) {
-  auto run = run_scene_text(torslip::testing::spheres_scene(10, one_step_03));
+  auto run = simulate(sphere_at_03());
   const ContactProblem& p = *run->problem;
   ASSERT_TRUE(run->rows.back().converged);
   EXPECT_GT(p.size(), 70);
@@ -180,7 +180,7 @@ TEST(PaperLp, SphereAgreesWithConeOnTheSameGrid) {
 
 // (iv) Two squares, 140 and 70 MPa, f = 0.12, moments 33 … 87 N·m.
 TEST(PaperLp, TwoSquaresCentreMovesTowardTheHeavierSquare) {
-  auto run = run_scene_text(squares_scene(20));
+  auto run = simulate(squares_scene());
   const ContactProblem& p = *run->problem;
   ASSERT_EQ(run->rows.size(), 6u);
   EXPECT_LT(87.0, p.max_moment);  // ≈ 103 N·m: 87 is still below gross slip
@@ -223,8 +223,8 @@ TEST(PaperNlp, ConvergesToPaperLpOrSaysSo) {
     EXPECT_NEAR((b.diag.centre - a.diag.centre).norm() / p.radius, 0.0, 1e-4);
     EXPECT_NEAR(b.state.M, M, 1e-6 * std::abs(M));
   };
-  auto sphere = run_scene_text(torslip::testing::spheres_scene(10, one_step_03));
+  auto sphere = simulate(sphere_at_03());
   check(*sphere->problem, 0.3);
-  auto squares = run_scene_text(squares_scene(20));
+  auto squares = simulate(squares_scene());
   for (double M : {44.0, 87.0}) check(*squares->problem, M);
 }

@@ -1,5 +1,5 @@
 // Whole-scene tests of the cone solver against the closed-form solutions of
-// ../shared/REFERENCES.md, each on three grids with the error shrinking as the grid refines.
+// docs/REFERENCE_DERIVATIONS.md, each on three grids with the error shrinking as the grid refines.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,8 +27,7 @@ TEST(WholeScene, MindlinTwistAtSmallMoment) {
   EXPECT_NEAR(sp.twist(M) / mindlin, 1.0, 0.01);
   double previous = 1.0;
   for (int n : kGrids) {
-    auto r = run_scene_text(spheres_scene(n, "  control: moment\n  segments:\n    - ramp: {to: " +
-                                                 std::to_string(M) + ", steps: 1}\n"));
+    auto r = simulate(spheres(n, moments({ramp(M, 1)})));
     ASSERT_TRUE(r->rows.back().converged);
     const double err = std::abs(r->rows.back().twist / mindlin - 1.0);
     EXPECT_LT(err, previous) << "n = " << n;
@@ -41,7 +40,7 @@ TEST(WholeScene, LubkinTwistAndStickRadiusAlongTheRamp) {
   const Spheres sp;
   double previous_twist = 1.0, previous_c = 1.0;
   for (int n : kGrids) {
-    auto r = run_scene_text(spheres_scene(n, "  control: moment\n  segments:\n    - ramp: {to: 0.45, steps: 9}\n"));
+    auto r = simulate(spheres(n, moments({ramp(0.45, 9)})));
     ASSERT_EQ(r->rows.size(), 9u);
     double twist_err = 0.0, c_err = 0.0;
     for (const StepRow& row : r->rows) {
@@ -68,7 +67,7 @@ TEST(WholeScene, LargestMomentApproachesHetenyiMcDonald) {
   const Spheres sp;
   double previous = 1.0;
   for (int n : {10, 20, 40}) {
-    const SceneConfig sc = parse_scene(spheres_scene(n, "  control: moment\n  segments:\n    - hold: {steps: 1}\n"), "t.yaml");
+    const SceneConfig sc = spheres(n, moments({hold(1)}));
     const ContactGrid grid = build_grid(sc);
     const DenseInfluence A(grid, pair_compliance(sc.body1, sc.body2));
     const ContactProblem p(grid, A);
@@ -82,7 +81,7 @@ TEST(WholeScene, LargestMomentApproachesHetenyiMcDonald) {
 
 TEST(WholeScene, SymmetricContactKeepsItsCentreAtTheCentroid) {
   for (int n : kGrids) {
-    auto r = run_scene_text(spheres_scene(n, "  control: moment\n  segments:\n    - ramp: {to: 0.4, steps: 4}\n"));
+    auto r = simulate(spheres(n, moments({ramp(0.4, 4)})));
     for (const StepRow& row : r->rows) {
       ASSERT_TRUE(row.converged);
       // Translation at the origin vanishes: the centre of rotation is the origin.
@@ -96,8 +95,7 @@ TEST(WholeScene, MasingRuleOnOneUnloadingBranch) {
   const double Ms = 0.6 * sp.Mmax();
   double previous = 1.0;
   for (int n : kGrids) {
-    auto r = run_scene_text(spheres_scene(n, "  control: moment\n  segments:\n    - ramp: {to: " + std::to_string(Ms) +
-                                                 ", steps: 6}\n    - ramp: {to: " + std::to_string(-Ms) + ", steps: 12}\n"));
+    auto r = simulate(spheres(n, moments({ramp(Ms, 6), ramp(-Ms, 12)})));
     ASSERT_EQ(r->rows.size(), 18u);
     double err = 0.0;
     for (std::size_t i = 6; i < r->rows.size(); ++i) {
@@ -117,16 +115,18 @@ TEST(WholeScene, RigidCounterBodyHalvesTheTwist) {
   // The same contact (same circle and pressure) between two identical bodies and between one of
   // them and a rigid counter-body: the operator halves, the tractions stay, the twist halves.
   for (int n : kGrids) {
-    const std::string hist = "  control: moment\n  segments:\n    - ramp: {to: 0.2, steps: 2}\n";
-    const std::string regions =
-        "contact:\n  regions:\n    - {shape: circle, center: [0, 0], radius: 0.00092494, "
-        "pressure: {hertz: {p0: 5.3578e9}}}\n";
-    auto mk = [&](const std::string& b2) {
-      return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - " + b2 + "\nfriction: 0.1\n" + regions + "grid: {n: " +
-             std::to_string(n) + "}\nhistory:\n" + hist + "solver: {method: cone, tolerance: 1.0e-10}\n";
-    };
-    auto pair = run_scene_text(mk("{E: 207.0e9, nu: 0.3}"));
-    auto rigid = run_scene_text(mk("rigid"));
+    // The Hertz circle of the sphere pair as a region of its own.
+    SceneConfig two = spheres(n, moments({ramp(0.2, 2)}));
+    two.contact.hertz.reset();
+    RegionConfig circle;
+    circle.radius = 0.00092494;
+    circle.pressure = {PressureConfig::Kind::hertz, 5.3578e9};
+    two.contact.regions = {circle};
+    SceneConfig one = two;
+    one.body2 = BodyConfig{};
+    one.body2.rigid = true;
+    auto pair = simulate(two);
+    auto rigid = simulate(one);
     ASSERT_TRUE(pair->rows.back().converged && rigid->rows.back().converged);
     EXPECT_NEAR(rigid->rows.back().twist / pair->rows.back().twist, 0.5, 1e-8) << "n = " << n;
   }
