@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "fixtures.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,11 +50,11 @@ Result run_scene(const fs::path& dir, const std::string& scene, long limit_kb = 
                limit_kb, timeout_s);
 }
 
-const std::string kBodies = "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\n";
-const std::string kHertz = "friction: 0.1\ncontact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\n";
-const std::string kHistory = "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.1, steps: 2}\n";
-// Lines: 1 bodies, 2-3 the bodies, 4 friction, 5 contact, 6 hertz, 7 grid, 8-11 history.
-const std::string kValid = kBodies + kHertz + "grid: {n: 12}\n" + kHistory;
+// The seed paper's sphere pair (tests/fixtures/spheres.yaml). Lines: 1 bodies, 2-3 the bodies,
+// 4 friction, 5 contact, 6 hertz, 7 grid, 8-11 history.
+const std::string kValid = torslip::testing::fixture_text("spheres.yaml");
+const std::string kHistory = kValid.substr(kValid.find("history:"));
+const std::string kWithoutHistory = kValid.substr(0, kValid.find("history:"));
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
@@ -143,7 +144,7 @@ TEST(BadInput, MissingAndUnknownKeys) {
            Case{"missing_nu", replace(kValid, "{E: 207.0e9, nu: 0.3}\nfriction", "{E: 207.0e9}\nfriction"), 3, 5,
                 "bodies[1].nu", "missing key 'nu'"},
            Case{"missing_R1", replace(kValid, "R1: 0.025, ", ""), 6, 10, "contact.hertz.R1", "missing key 'R1'"},
-           Case{"missing_history", kBodies + kHertz + "grid: {n: 12}\n", 1, 1, "history", "missing key"},
+           Case{"missing_history", kWithoutHistory, 1, 1, "history", "missing key"},
            Case{"unknown_nested", replace(kValid, "R2: 0.025", "R3: 0.025"), 6, 22, "contact.hertz.R3",
                 "unknown key 'R3'"},
            Case{"unknown_top", kValid + "solvr: {method: cone}\n", 12, 1, "solvr", "did you mean 'solver'?"},
@@ -214,7 +215,7 @@ TEST(BadInput, HistoryFileWithABadLine) {
   const fs::path d = temp_dir("history");
   write_file(d / "plain.txt", "# moments, N*m\n0.1\n0.2\n\n0.3x\n");
   write_file(d / "table.csv", "time,value\n0.0,0.1\n0.5, 0.2\n1.0,abc\n");
-  const std::string head = kBodies + kHertz + "grid: {n: 8}\nhistory:\n  control: moment\n  segments:\n";
+  const std::string head = torslip::testing::spheres_text(8, "  control: moment\n  segments:\n");
   struct H {
     const char* name;
     std::string file, where, says;

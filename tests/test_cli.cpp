@@ -10,12 +10,14 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "fixtures.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 using Result = torslip::testing::CommandResult;
+using torslip::testing::replaced;
 using torslip::testing::write_file;
 
 // Runs the built program with a shell command line, capturing stdout and stderr together.
@@ -25,14 +27,11 @@ Result run(const std::string& args) {
 
 fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("cli", name); }
 
-const char* kSpheres = R"(bodies:
-  - {E: 207.0e9, nu: 0.3}
-  - {E: 207.0e9, nu: 0.3}
-friction: 0.1
-contact:
-  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}
-grid: {n: 12}
-)";
+// The seed paper's sphere pair (tests/fixtures/spheres.yaml) without its history section.
+const std::string kSpheres = [] {
+  const std::string s = torslip::testing::fixture_text("spheres.yaml");
+  return s.substr(0, s.find("history:"));
+}();
 
 long series_length(const std::string& file, const std::string& name) {
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -88,7 +87,7 @@ TEST(Cli, DefaultSceneWritesEveryNameOfTheInterface) {
 
 TEST(Cli, FieldsOnlyWhereAsked) {
   const fs::path d = temp_dir("fields");
-  const std::string scene = write_file(d / "s.yaml", std::string(kSpheres) +
+  const std::string scene = write_file(d / "s.yaml", kSpheres +
                                   "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.1, steps: 2}\n"
                                   "output: {file: " + (d / "s.h5").string() + ", csv: " + (d / "s.csv").string() +
                                   ", fields: []}\n");
@@ -109,10 +108,8 @@ TEST(Cli, BadScenesExitOneNamingFileLineColumnAndKey) {
   };
   const std::string s = kSpheres;
   const Case cases[] = {
-      {"misspelt", "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfrction: 0.1\n" +
-                       s.substr(s.find("contact:")) + history, "frction", 4},
-      {"negative_modulus", "bodies:\n  - {E: -207.0e9, nu: 0.3}\n" + s.substr(s.find("  - {E", 10)) + history,
-       "bodies[0].E", 2},
+      {"misspelt", replaced(s, "friction: 0.1", "frction: 0.1") + history, "frction", 4},
+      {"negative_modulus", replaced(s, "{E: 207.0e9", "{E: -207.0e9") + history, "bodies[0].E", 2},
       {"missing_section", s, "history", 1},
   };
   for (const Case& c : cases) {
@@ -133,7 +130,7 @@ TEST(Cli, GrossSlipUnderMomentControlExitsThreeAndKeepsEveryFinishedStep) {
     SCOPED_TRACE(method);
     const fs::path d = temp_dir(std::string("gross_") + method);
     const std::string h5 = (d / "g.h5").string(), csv = (d / "g.csv").string();
-    const std::string scene = write_file(d / "g.yaml", std::string(kSpheres) +
+    const std::string scene = write_file(d / "g.yaml", kSpheres +
                                     "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.6, steps: 10}\n"
                                     "solver: {method: " + method + "}\n");
     const Result r = run("run " + scene + " -o " + h5 + " --csv " + csv);

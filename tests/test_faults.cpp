@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "fixtures.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,11 +31,9 @@ fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("
 // 100 cycles of 80 steps.
 std::string long_scene(const fs::path& d) {
   const fs::path p = d / "long.yaml";
-  std::ofstream(p) << "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
-                      "contact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\ngrid: {n: 24}\n"
-                      "history:\n  control: moment\n  segments:\n"
-                      "    - cycle: {amplitude: 0.3, cycles: 100, steps_per_cycle: 80}\n"
-                      "output: {fields: [traction, state]}\n";
+  std::ofstream(p) << torslip::testing::spheres_text(
+      24, "  control: moment\n  segments:\n    - cycle: {amplitude: 0.3, cycles: 100, steps_per_cycle: 80}\n",
+      "output: {fields: [traction, state]}\n");
   return p.string();
 }
 

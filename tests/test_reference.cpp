@@ -288,6 +288,72 @@ TEST(Lubkin, TractionIntegratesToMoment) {
   EXPECT_EQ(ref::lubkin_traction(1.1 * k.a, 0.5 * k.a, k.f, k.P, k.a), 0.0);
 }
 
+// The uniform pressure's stick-disc traction, Jäger's sum in closed form: 2π ∫_0^a τ r² dr = M(c),
+// f p at r = c, nothing at the centre or outside.
+TEST(Uniform, TractionIntegratesToMoment) {
+  const Contact k;
+  const double fp = k.f * k.P / (pi * k.a * k.a);
+  for (double c_over_a : {0.9, 0.6, 0.3, 0.05}) {
+    SCOPED_TRACE(c_over_a);
+    const double c = c_over_a * k.a;
+    // r = c(1 − u²) in the stick disc: the arctan's sqrt(c − r) cusp becomes smooth in u.
+    const double stick = integrate(
+        [&](double u) {
+          const double r = c * (1.0 - u * u);
+          return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r * 2.0 * c * u;
+        },
+        0.0, 1.0);
+    const double slip = integrate([&](double r) { return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r; }, c, k.a);
+    EXPECT_TRUE(rel_near(2.0 * pi * (stick + slip), ref::uniform_moment(c, k.f, k.P, k.a), 1e-10));
+    EXPECT_DOUBLE_EQ(ref::uniform_traction(c, c, k.f, k.P, k.a), fp);
+    EXPECT_TRUE(rel_near(ref::uniform_traction(c * (1.0 - 1e-10), c, k.f, k.P, k.a), fp, 1e-4));
+  }
+  EXPECT_EQ(ref::uniform_traction(0.0, 0.5 * k.a, k.f, k.P, k.a), 0.0);
+  EXPECT_DOUBLE_EQ(ref::uniform_traction(k.a, 0.5 * k.a, k.f, k.P, k.a), fp);
+  EXPECT_EQ(ref::uniform_traction(1.1 * k.a, 0.5 * k.a, k.f, k.P, k.a), 0.0);
+}
+
+// Twist control's inverses, for both pressures: the stick radius and the moment of the twist of a
+// stick radius are that stick radius and its moment, odd in the twist, to the limits.
+TEST(Reference, TwistInversesRoundTrip) {
+  const Contact k;
+  for (double c_over_a : {0.999, 0.9, 0.5, 0.1, 0.01}) {
+    SCOPED_TRACE(c_over_a);
+    const double c = c_over_a * k.a;
+    const double gl = ref::lubkin_twist_at_stick_radius(c, k.f, k.P, k.a, k.G);
+    EXPECT_TRUE(rel_near(ref::lubkin_stick_radius_at_twist(gl, k.f, k.P, k.a, k.G), c, 1e-12));
+    const double Ml = ref::lubkin_moment(c, k.f, k.P, k.a);
+    EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G), Ml, 1e-12));
+    EXPECT_EQ(ref::lubkin_moment_at_twist(-gl, k.f, k.P, k.a, k.G), -ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G));
+    const double gu = ref::uniform_twist_at_stick_radius(c, k.f, k.P, k.a, k.G);
+    EXPECT_TRUE(rel_near(ref::uniform_stick_radius_at_twist(gu, k.f, k.P, k.a, k.G), c, 1e-12));
+    EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(gu, k.f, k.P, k.a, k.G), ref::uniform_moment(c, k.f, k.P, k.a),
+                         1e-12));
+  }
+  EXPECT_EQ(ref::lubkin_stick_radius_at_twist(0.0, k.f, k.P, k.a, k.G), k.a);
+  EXPECT_EQ(ref::lubkin_stick_radius_at_twist(INFINITY, k.f, k.P, k.a, k.G), 0.0);
+  EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(1e3, k.f, k.P, k.a, k.G), ref::lubkin_max_moment(k.f, k.P, k.a), 1e-12));
+  EXPECT_EQ(ref::uniform_stick_radius_at_twist(0.0, k.f, k.P, k.a, k.G), k.a);
+  EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(1e3, k.f, k.P, k.a, k.G), ref::uniform_max_moment(k.f, k.P, k.a), 1e-15));
+}
+
+// The dissipation per cycle from the stick radius at the amplitude is cycle_dissipation of the
+// virgin curve at the amplitude's moment M(c), for both pressures; unbounded at gross slip.
+TEST(Masing, DissipationPerCycleFromTheStickRadius) {
+  const Contact k;
+  const auto uniform = [&](double M) { return ref::uniform_twist(M, k.f, k.P, k.a, k.G); };
+  for (double c_over_a : {0.95, 0.7, 0.4, 0.1}) {
+    SCOPED_TRACE(c_over_a);
+    const double c = c_over_a * k.a;
+    EXPECT_TRUE(rel_near(ref::lubkin_cycle_dissipation(c, k.f, k.P, k.a, k.G),
+                         ref::cycle_dissipation(k.virgin(), ref::lubkin_moment(c, k.f, k.P, k.a)), 1e-9));
+    EXPECT_TRUE(rel_near(ref::uniform_cycle_dissipation(c, k.f, k.P, k.a, k.G),
+                         ref::cycle_dissipation(uniform, ref::uniform_moment(c, k.f, k.P, k.a)), 1e-9));
+  }
+  EXPECT_EQ(ref::lubkin_cycle_dissipation(0.0, k.f, k.P, k.a, k.G), INFINITY);
+  EXPECT_EQ(ref::uniform_cycle_dissipation(0.0, k.f, k.P, k.a, k.G), INFINITY);
+}
+
 TEST(Masing, BranchAndDissipationOfAnalyticCurve) {
   // γ_v = M + M³: W = 4M*(M* + M*³) − 8(M*²/2 + M*⁴/4) = 2 M*⁴.
   const auto virgin = [](double M) { return M + M * M * M; };
