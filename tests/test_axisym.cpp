@@ -26,10 +26,11 @@ constexpr double pi = std::numbers::pi;
 // ---- the whole solver ------------------------------------------------------------------------
 
 // With friction too large to slip anywhere the contact is Mindlin's stuck disc, whose torsional
-// stiffness is (16/3) G_pair a³ (Reissner–Sagoci; REFERENCES.md, "No slip"). Its traction
-// τ ∝ r/√(a² − r²) is singular at the rim; the graded rings resolve it with an error falling as
-// n^{−3/2} (width ∝ (a − r)^{1/3} a^{2/3}/n at the rim): the tolerance 0.6 n^{−3/2} follows that
-// law (0.53 n^{−3/2} measured at n = 25), and the error falls by at least 2.5 per doubling of n.
+// stiffness is (16/3) G_pair a³ (Reissner–Sagoci; docs/REFERENCE_DERIVATIONS.md, Mindlin). Its
+// traction τ ∝ r/√(a² − r²) is singular at the rim; the graded rings resolve it with an error
+// falling as n^{−3/2} (width ∝ (a − r)^{1/3} a^{2/3}/n at the rim): the tolerance 0.6 n^{−3/2}
+// follows that law with a little room (the test prints the error; docs/VALIDATION.md), and the
+// error falls by at least 2.5 per doubling of n.
 TEST(Axisym, FullStickStiffnessIsMindlins) {
   const Spheres sp;
   double previous = 1.0;
@@ -93,7 +94,7 @@ TEST(Axisym, GradedRingsBeatUniformOnes) {
   }
 }
 
-// Torsion depends on G alone (REFERENCES.md): ν = 0 and ν = 0.5 at the same G give the same ring
+// Torsion depends on G alone (docs/REFERENCE_DERIVATIONS.md): ν = 0 and ν = 0.5 at the same G give the same ring
 // solution, to rounding of c = Σ(1 − ν)/G + Σ ν/G.
 TEST(Axisym, TorsionDependsOnTheShearModulusAlone) {
   std::vector<double> twist;
@@ -160,7 +161,7 @@ TEST(Axisym, LubkinRampWithTheDefaultRings) {
 
 // The twist error over the whole ramp shrinks as the rings refine (n, 2n, 4n, 8n). The stick
 // boundary moves from ring to ring, so the error is not a clean power of n, but its largest value
-// over the ramp falls by more than 2 per doubling (measured: 3.7e-3, 7.3e-4, 2.7e-4, 4.8e-5).
+// over the ramp falls by more than 2 per doubling (the test prints it; docs/VALIDATION.md).
 TEST(Axisym, TwistErrorShrinksWithTheRingCount) {
   const Spheres sp;
   double previous = 1.0;
@@ -220,7 +221,7 @@ TEST(Axisym, UnloadingAndReloadingFollowMasing) {
 }
 
 // A Deresiewicz cycle ±M*: the frictional work of the last cycle against the closed form
-// W = 4M*γ* − 8∫_0^{M*} γ_v dM (REFERENCES.md) shrinks as the rings refine, and equals the loop
+// W = 4M*γ* − 8∫_0^{M*} γ_v dM (docs/REFERENCE_DERIVATIONS.md) shrinks as the rings refine, and equals the loop
 // area ∮ M dγ up to the time discretisation (trapezoidal area against end-of-step forces).
 TEST(Axisym, DeresiewiczCycleDissipation) {
   const Spheres sp;

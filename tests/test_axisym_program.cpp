@@ -126,7 +126,7 @@ bool exists(const std::string& file, const char* path) {
 
 }  // namespace
 
-// The ring path writes exactly the names the 2D path writes (INTERFACE.md), plus its own
+// The ring path writes exactly the names the 2D path writes (docs/OUTPUT.md), plus its own
 // attributes, and says in its log which path it took.
 TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
   const fs::path d = temp_dir("files");

@@ -275,7 +275,7 @@ TEST(BadInput, OutputPathThatCannotBeWritten) {
   if (r.output.find(from_scene + ":12:") == std::string::npos ||
       r.output.find("key 'output.file'") == std::string::npos) {
     // known failure: the recorder's message "cannot write PATH: ..." carries no scene location:
-    // OutputConfig has no Mark and driver.cpp/main.cpp pass the runtime_error on as it is.
+    // OutputConfig has no Mark and run_scene/main.cpp pass the runtime_error on as it is.
     GTEST_SKIP() << "known failure: unwritable output.file not reported at file:line:column, key 'output.file': "
                  << r.output;
   }

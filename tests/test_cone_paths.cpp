@@ -83,8 +83,8 @@ TEST(ConePaths, LatticePreconditionerKeepsCgIterationsFromGrowing) {
   // diagonal its condition number grows like the elements across and the CG iterations like its
   // square root, 2 times from 32 to 128 across; under the lattice inverse, an operator of the
   // opposite order, the condition number is bounded but for the contact's edges, and the
-  // iterations grow far less (1.27 times when this test was written, against 1.78). Both reach
-  // the same twist.
+  // iterations grow far less: below 1.4 times here, against more than 1.5 under the diagonal
+  // (docs/PERFORMANCE.md, "Preconditioner"). Both reach the same twist.
   std::vector<double> lattice_its, diagonal_its;
   for (const int n : {32, 64, 128}) {
     SceneConfig sc = torslip::testing::spheres(n, torslip::testing::moments({torslip::testing::ramp(0.26, 1)}));

@@ -100,7 +100,8 @@ TEST(Extreme, OverflowingLoadNeverPrintsANaN) {
   EXPECT_TRUE(csv_rows(d + "/o.csv").empty());
   // known failure: the run does stop (exit 2 at step 0, "non-finite state"), but first prints
   // "largest moment the contact can carry: -nan N*m" and stores max_moment = "-nan" as an HDF5
-  // attribute: driver.cpp records ContactProblem::max_moment without checking it is finite.
+  // attribute: run_scene (src/run/simulation.cpp) records ContactProblem::max_moment without
+  // checking it is finite.
   if (mentions_nonfinite(r.output)) {
     Outcome none;
     summary("overflowing_load", none, "exit 2 at step 0, but '-nan' printed and stored as max_moment", "known failure");

@@ -1,4 +1,4 @@
-// Closed-form references: values from /work/shared/REFERENCES.md and the identities that tie
+// Closed-form references: tabulated values and the identities that tie
 // the Lubkin, uniform-pressure and Masing formulas together.
 #include "torslip/reference/closed_forms.hpp"
 
@@ -79,7 +79,7 @@ TEST(Reference, PairShearModulus) {
   EXPECT_DOUBLE_EQ(ref::pair_shear_modulus(30e9, 60e9), 20e9);
 }
 
-// REFERENCES.md table (10 digits), and the same quantities from an independent 30-digit
+// The Lubkin table (10 digits), and the same quantities from an independent 30-digit
 // calculation (mpmath: quadrature of s² E(k_s), K − E), to 15 digits.
 TEST(Lubkin, ExactTable) {
   struct Row {
@@ -108,7 +108,7 @@ TEST(Lubkin, ExactTable) {
   }
 }
 
-// The seed paper's first example, recomputed (REFERENCES.md), each to the digits given.
+// The seed paper's first example, recomputed (docs/VALIDATION.md), each to the digits given.
 // The twist from K − E (std::comp_ellint_1/2) where the difference loses nothing.
 TEST(Lubkin, TwistMatchesEllipticIntegrals) {
   const Contact k;
@@ -200,7 +200,7 @@ TEST(Lubkin, GrossSlipLimit) {
   EXPECT_TRUE(std::isfinite(ref::lubkin_twist(0.999 * m_max, k.f, k.P, k.a, k.G)));
 }
 
-// Uniform pressure: the formula of REFERENCES.md, re-derived (docs/REFERENCE_DERIVATIONS.md).
+// Uniform pressure: the formula derived in docs/REFERENCE_DERIVATIONS.md.
 TEST(Uniform, LimitsAndInverse) {
   const Contact k;
   const double m_max = ref::uniform_max_moment(k.f, k.P, k.a);

@@ -69,7 +69,7 @@ TEST(Hertz, SeedPaperFirstExample) {
   const HertzSolution s = hertz_spheres(steel(), steel(), 0.025, 0.025, 9600.0);
   EXPECT_DOUBLE_EQ(s.R, 0.0125);
   EXPECT_NEAR(s.Estar / (207.0e9 / (2.0 * (1.0 - 0.09))), 1.0, 1e-15);
-  EXPECT_NEAR(s.a, 0.92494e-3, 0.000005e-3);  // REFERENCES.md, 5 digits
+  EXPECT_NEAR(s.a, 0.92494e-3, 0.000005e-3);  // the seed paper's a, 5 digits
   EXPECT_NEAR(s.p0, 5357.8e6, 0.05e6);
   EXPECT_NEAR(s.p0, 3.0 * 9600.0 / (2.0 * kPi * s.a * s.a), 1e-6);
   EXPECT_EQ(s.P, 9600.0);

@@ -1,5 +1,6 @@
-// Closed-form solutions for validation (../docs/THEORY.md gives the derivations).
-// Used by the tests, `torslip study` and the run summary; never by a solver.
+// Closed-form solutions for validation (docs/REFERENCE_DERIVATIONS.md gives the derivations).
+// Used by the tests, `torslip study`, the run summary and the output's /reference group; never by
+// a solver.
 // Notation: normal load P, Coulomb coefficient f, contact radius a, stick radius c,
 // one-body rotation γ_i = Φ/G_i, relative twist of the pair β = Φ/G_pair.
 #pragma once
