@@ -58,8 +58,9 @@ with h5py.File(sys.argv[1], "r") as h:
     for k in ("M", "twist", "stick_radius"):
         if g[k].shape != (n,):
             sys.exit(f"plot_smoke: /reference/{k} has shape {g[k].shape}, not ({n},)")
-    if g["curve/M"].shape != (8 * n + 1,):
-        sys.exit(f"plot_smoke: /reference/curve/M has shape {g['curve/M'].shape}, not ({8 * n + 1},)")
+    k = min(max(8000 // n, 1), 8)  # points per step of the moment-twist curve
+    if g["curve/M"].shape != (k * n + 1,):
+        sys.exit(f"plot_smoke: /reference/curve/M has shape {g['curve/M'].shape}, not ({k * n + 1},)")
 PY
 then
   exit 1

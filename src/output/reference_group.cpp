@@ -15,7 +15,10 @@
 namespace torslip {
 namespace {
 
-constexpr int curve_points_per_step = 8;  // the moment-twist curve between two steps
+// The moment-twist curve: 8 points per step, fewer (down to 1) beyond 1000 steps, where the
+// closed form's cost (tens of microseconds a point) would grow past that of the run itself.
+constexpr int curve_points_per_step = 8;
+constexpr std::size_t curve_points_max = 8000;
 constexpr int traction_radii = 600;       // r from 0 to a
 constexpr int cycle_points = 200;         // per half of the dissipation curve
 
@@ -97,13 +100,14 @@ std::vector<double> linspace(double lo, double hi, int n) {
   return v;
 }
 
-// The history from the unloaded state with each step cut in curve_points_per_step pieces.
+// The history from the unloaded state with each step cut in equal pieces.
 std::vector<double> refined(const std::vector<double>& values) {
+  const int pieces = static_cast<int>(
+      std::clamp<std::size_t>(curve_points_max / std::max<std::size_t>(values.size(), 1), 1, curve_points_per_step));
   std::vector<double> out = {0.0};
   double last = 0.0;
   for (double x : values) {
-    for (int k = 1; k <= curve_points_per_step; ++k)
-      out.push_back(k == curve_points_per_step ? x : last + (x - last) * (double(k) / curve_points_per_step));
+    for (int k = 1; k <= pieces; ++k) out.push_back(k == pieces ? x : last + (x - last) * (double(k) / pieces));
     last = x;
   }
   return out;
