@@ -1,4 +1,4 @@
-// Closed-form references: values from /work/shared/REFERENCES.md and the identities that tie
+// Closed-form references: tabulated values and the identities that tie
 // the Lubkin, uniform-pressure and Masing formulas together.
 #include "torslip/reference/closed_forms.hpp"
 
@@ -79,7 +79,7 @@ TEST(Reference, PairShearModulus) {
   EXPECT_DOUBLE_EQ(ref::pair_shear_modulus(30e9, 60e9), 20e9);
 }
 
-// REFERENCES.md table (10 digits), and the same quantities from an independent 30-digit
+// The Lubkin table (10 digits), and the same quantities from an independent 30-digit
 // calculation (mpmath: quadrature of s² E(k_s), K − E), to 15 digits.
 TEST(Lubkin, ExactTable) {
   struct Row {
@@ -108,7 +108,7 @@ TEST(Lubkin, ExactTable) {
   }
 }
 
-// The seed paper's first example, recomputed (REFERENCES.md), each to the digits given.
+// The seed paper's first example, recomputed (docs/VALIDATION.md), each to the digits given.
 // The twist from K − E (std::comp_ellint_1/2) where the difference loses nothing.
 TEST(Lubkin, TwistMatchesEllipticIntegrals) {
   const Contact k;
@@ -200,7 +200,7 @@ TEST(Lubkin, GrossSlipLimit) {
   EXPECT_TRUE(std::isfinite(ref::lubkin_twist(0.999 * m_max, k.f, k.P, k.a, k.G)));
 }
 
-// Uniform pressure: the formula of REFERENCES.md, re-derived (docs/REFERENCE_DERIVATIONS.md).
+// Uniform pressure: the formula derived in docs/REFERENCE_DERIVATIONS.md.
 TEST(Uniform, LimitsAndInverse) {
   const Contact k;
   const double m_max = ref::uniform_max_moment(k.f, k.P, k.a);
@@ -286,6 +286,72 @@ TEST(Lubkin, TractionIntegratesToMoment) {
   }
   EXPECT_EQ(ref::lubkin_traction(0.0, 0.5 * k.a, k.f, k.P, k.a), 0.0);
   EXPECT_EQ(ref::lubkin_traction(1.1 * k.a, 0.5 * k.a, k.f, k.P, k.a), 0.0);
+}
+
+// The uniform pressure's stick-disc traction, Jäger's sum in closed form: 2π ∫_0^a τ r² dr = M(c),
+// f p at r = c, nothing at the centre or outside.
+TEST(Uniform, TractionIntegratesToMoment) {
+  const Contact k;
+  const double fp = k.f * k.P / (pi * k.a * k.a);
+  for (double c_over_a : {0.9, 0.6, 0.3, 0.05}) {
+    SCOPED_TRACE(c_over_a);
+    const double c = c_over_a * k.a;
+    // r = c(1 − u²) in the stick disc: the arctan's sqrt(c − r) cusp becomes smooth in u.
+    const double stick = integrate(
+        [&](double u) {
+          const double r = c * (1.0 - u * u);
+          return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r * 2.0 * c * u;
+        },
+        0.0, 1.0);
+    const double slip = integrate([&](double r) { return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r; }, c, k.a);
+    EXPECT_TRUE(rel_near(2.0 * pi * (stick + slip), ref::uniform_moment(c, k.f, k.P, k.a), 1e-10));
+    EXPECT_DOUBLE_EQ(ref::uniform_traction(c, c, k.f, k.P, k.a), fp);
+    EXPECT_TRUE(rel_near(ref::uniform_traction(c * (1.0 - 1e-10), c, k.f, k.P, k.a), fp, 1e-4));
+  }
+  EXPECT_EQ(ref::uniform_traction(0.0, 0.5 * k.a, k.f, k.P, k.a), 0.0);
+  EXPECT_DOUBLE_EQ(ref::uniform_traction(k.a, 0.5 * k.a, k.f, k.P, k.a), fp);
+  EXPECT_EQ(ref::uniform_traction(1.1 * k.a, 0.5 * k.a, k.f, k.P, k.a), 0.0);
+}
+
+// Twist control's inverses, for both pressures: the stick radius and the moment of the twist of a
+// stick radius are that stick radius and its moment, odd in the twist, to the limits.
+TEST(Reference, TwistInversesRoundTrip) {
+  const Contact k;
+  for (double c_over_a : {0.999, 0.9, 0.5, 0.1, 0.01}) {
+    SCOPED_TRACE(c_over_a);
+    const double c = c_over_a * k.a;
+    const double gl = ref::lubkin_twist_at_stick_radius(c, k.f, k.P, k.a, k.G);
+    EXPECT_TRUE(rel_near(ref::lubkin_stick_radius_at_twist(gl, k.f, k.P, k.a, k.G), c, 1e-12));
+    const double Ml = ref::lubkin_moment(c, k.f, k.P, k.a);
+    EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G), Ml, 1e-12));
+    EXPECT_EQ(ref::lubkin_moment_at_twist(-gl, k.f, k.P, k.a, k.G), -ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G));
+    const double gu = ref::uniform_twist_at_stick_radius(c, k.f, k.P, k.a, k.G);
+    EXPECT_TRUE(rel_near(ref::uniform_stick_radius_at_twist(gu, k.f, k.P, k.a, k.G), c, 1e-12));
+    EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(gu, k.f, k.P, k.a, k.G), ref::uniform_moment(c, k.f, k.P, k.a),
+                         1e-12));
+  }
+  EXPECT_EQ(ref::lubkin_stick_radius_at_twist(0.0, k.f, k.P, k.a, k.G), k.a);
+  EXPECT_EQ(ref::lubkin_stick_radius_at_twist(INFINITY, k.f, k.P, k.a, k.G), 0.0);
+  EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(1e3, k.f, k.P, k.a, k.G), ref::lubkin_max_moment(k.f, k.P, k.a), 1e-12));
+  EXPECT_EQ(ref::uniform_stick_radius_at_twist(0.0, k.f, k.P, k.a, k.G), k.a);
+  EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(1e3, k.f, k.P, k.a, k.G), ref::uniform_max_moment(k.f, k.P, k.a), 1e-15));
+}
+
+// The dissipation per cycle from the stick radius at the amplitude is cycle_dissipation of the
+// virgin curve at the amplitude's moment M(c), for both pressures; unbounded at gross slip.
+TEST(Masing, DissipationPerCycleFromTheStickRadius) {
+  const Contact k;
+  const auto uniform = [&](double M) { return ref::uniform_twist(M, k.f, k.P, k.a, k.G); };
+  for (double c_over_a : {0.95, 0.7, 0.4, 0.1}) {
+    SCOPED_TRACE(c_over_a);
+    const double c = c_over_a * k.a;
+    EXPECT_TRUE(rel_near(ref::lubkin_cycle_dissipation(c, k.f, k.P, k.a, k.G),
+                         ref::cycle_dissipation(k.virgin(), ref::lubkin_moment(c, k.f, k.P, k.a)), 1e-9));
+    EXPECT_TRUE(rel_near(ref::uniform_cycle_dissipation(c, k.f, k.P, k.a, k.G),
+                         ref::cycle_dissipation(uniform, ref::uniform_moment(c, k.f, k.P, k.a)), 1e-9));
+  }
+  EXPECT_EQ(ref::lubkin_cycle_dissipation(0.0, k.f, k.P, k.a, k.G), INFINITY);
+  EXPECT_EQ(ref::uniform_cycle_dissipation(0.0, k.f, k.P, k.a, k.G), INFINITY);
 }
 
 TEST(Masing, BranchAndDissipationOfAnalyticCurve) {

@@ -1,6 +1,7 @@
 // A scene run end to end: the Simulation's steps, each recorded at once into the HDF5 and CSV
 // files (so a run stopped half-way leaves every finished step), with the log's header and summary.
 #include "torslip/run/run_scene.hpp"
+#include "torslip/output/reference_group.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -265,6 +266,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const RunStatus status = sim.run(std::ref(record), opt.interrupted, stop_message);
   hdf5->close();
   csv_rec->close();
+  write_reference_group(h5, scene, sim.targets());
   if (status != RunStatus::done) {
     err << "torslip: " << stop_message << "\n";
     return status;
