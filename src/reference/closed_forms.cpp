@@ -3,13 +3,13 @@
 #include "torslip/reference/closed_forms.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <stdexcept>
 #include <utility>
+
+#include "common/quadrature.hpp"
 
 namespace torslip::reference {
 
@@ -18,66 +18,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// ---- Adaptive Gauss–Kronrod (7/15) quadrature ----
-// Global adaptivity: the interval with the largest |K15 − G7| is bisected until the summed estimate
-// is below rel_tol·|I|. |K15 − G7| overestimates the true error of K15 by orders of magnitude for
-// smooth integrands, so rel_tol = 1e-13 gives results at round-off level.
-constexpr std::array<double, 8> kronrod_x = {
-    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-    0.207784955007898467600689403773245, 0.000000000000000000000000000000000};
-constexpr std::array<double, 8> kronrod_w = {
-    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-// Gauss weights for the odd-indexed Kronrod nodes (±0.949…, ±0.741…, ±0.405…, 0).
-constexpr std::array<double, 4> gauss_w = {0.129484966168869693270611432679082,
-                                           0.279705391489276667901467771423780,
-                                           0.381830050505118944950369775488975,
-                                           0.417959183673469387755102040816327};
-
-struct Panel {
-  double lo, hi, value, error;
-  bool operator<(const Panel& o) const { return error < o.error; }
-};
-
-template <class F>
-Panel gauss_kronrod(F& f, double lo, double hi) {
-  const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-  const double fc = f(mid);
-  double k = kronrod_w[7] * fc, g = gauss_w[3] * fc;
-  for (int i = 0; i < 7; ++i) {
-    const double dx = half * kronrod_x[i];
-    const double s = f(mid - dx) + f(mid + dx);
-    k += kronrod_w[i] * s;
-    if (i % 2 == 1) g += gauss_w[i / 2] * s;
-  }
-  return {lo, hi, k * half, std::abs((k - g) * half)};
-}
-
-template <class F>
-double integrate(F&& f, double lo, double hi, double rel_tol = 1e-13, int max_panels = 2000) {
-  if (hi == lo) return 0.0;
-  std::priority_queue<Panel> panels;
-  Panel whole = gauss_kronrod(f, lo, hi);
-  double value = whole.value, error = whole.error;
-  panels.push(whole);
-  for (int n = 1; n < max_panels; ++n) {
-    if (error <= rel_tol * std::abs(value) || error <= std::numeric_limits<double>::min()) break;
-    const Panel worst = panels.top();
-    panels.pop();
-    const double mid = 0.5 * (worst.lo + worst.hi);
-    if (mid <= worst.lo || mid >= worst.hi) break;  // no further resolution in double
-    const Panel left = gauss_kronrod(f, worst.lo, mid), right = gauss_kronrod(f, mid, worst.hi);
-    value += left.value + right.value - worst.value;
-    error += left.error + right.error - worst.error;
-    panels.push(left);
-    panels.push(right);
-  }
-  return value;
-}
+using quadrature::integrate;  // adaptive Gauss–Kronrod (7/15), common/quadrature.hpp
 
 // ---- Carlson's symmetric integral R_D (duplication algorithm, Carlson 1995) ----
 // K(k) − E(k) = (k²/3) R_D(0, 1 − k², 1) has no cancellation as k → 0, where the difference of

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/quadrature.hpp"
 #include "torslip/elastic/influence.hpp"
 
 namespace torslip {
@@ -16,12 +17,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 // 10-point Gauss–Legendre on [−1, 1]: nodes ±x_k, weights w_k.
-constexpr std::array<double, 5> gl_x = {0.1488743389816312108848260, 0.4333953941292471907992659,
-                                        0.6794095682990244062343274, 0.8650633666889845107320967,
-                                        0.9739065285171717200779640};
-constexpr std::array<double, 5> gl_w = {0.2955242247147528701738930, 0.2692667193099963550912269,
-                                        0.2190863625159820439955349, 0.1494513491505805931457763,
-                                        0.0666713443086881375935688};
+constexpr const auto& gl_x = quadrature::gauss_legendre10_x;
+constexpr const auto& gl_w = quadrature::gauss_legendre10_w;
 
 // ∫ over the offsets d ∈ [d0, d1] of W(r, r + d) (r + d) dd.
 double gauss_piece(double r, double d0, double d1) {
