@@ -465,8 +465,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
   }
 
   if (!o.crossover_sizes.empty()) {
-    out << "\n### Crossover\n\nmake_influence's automatic choice, dense_fft_crossover = "
-        << dense_fft_crossover << ":\n\n"
+    out << "\n### Crossover\n\nOne apply of each operator; `auto` takes the dense one up to "
+        << dense_operator_max_elements << " elements, choosing per load step:\n\n"
         << "| N | dense apply (ms) | FFT apply (ms) | FFT / dense |\n|---:|---:|---:|---:|\n";
     int first_fft_win = 0;  // 0: the FFT has not won yet
     for (int target : o.crossover_sizes) {

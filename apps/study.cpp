@@ -113,7 +113,7 @@ int run_study(const SceneConfig& base, const StudyOptions& opt, std::ostream& lo
       if (method == Method::axisym) {
         // The study records no field, and the rings have no operator to choose.
         scene.output.traction = scene.output.state = false;
-        scene.solver.operator_kind = OperatorChoice::automatic;
+        scene.solver.operator_kind = OperatorKind::automatic;
       }
       // On the ring path the grid value is the number of rings across the radius.
       const bool rings = resolved_method(scene) == Method::axisym;

@@ -207,7 +207,7 @@ TEST(FftInfluence, SeparateOperatorsDoNotShareBuffers) {
 TEST(MakeInfluence, BuildsTheRequestedKind) {
   const Compliance c = steel_pair();
   const ContactGrid small = build_grid({circle(0, 0, 1e-3)}, across(10), 0.1);
-  ASSERT_LT(small.size(), dense_fft_crossover);
+  ASSERT_LE(small.size(), dense_operator_max_elements);
   EXPECT_NE(make_influence(small, c, OperatorKind::dense)->dense(), nullptr);
   EXPECT_EQ(make_influence(small, c, OperatorKind::fft)->dense(), nullptr);
   EXPECT_NE(make_influence(small, c, OperatorKind::automatic)->dense(), nullptr);
@@ -216,7 +216,7 @@ TEST(MakeInfluence, BuildsTheRequestedKind) {
   int n = 10;
   ContactGrid large;
   do large = build_grid({circle(0, 0, 1e-3)}, across(n += 2), 0.1);
-  while (large.size() < dense_fft_crossover);
+  while (large.size() <= dense_operator_max_elements);
   const auto A = make_influence(large, c, OperatorKind::automatic);
   EXPECT_EQ(A->dense(), nullptr);
   EXPECT_EQ(A->size(), 2 * large.size());

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "torslip/common/memory.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/elastic/lattice_inverse.hpp"
 
@@ -338,17 +339,15 @@ void LatticeInverse::apply(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Re
 std::unique_ptr<InfluenceOperator> make_influence(const ContactGrid& grid, const Compliance& c,
                                                   OperatorKind kind) {
   const double N = grid.size();
-  if (kind == OperatorKind::automatic)
-    kind = grid.size() < dense_fft_crossover ? OperatorKind::dense : OperatorKind::fft;
+  if (kind == OperatorKind::automatic) kind = automatic_operator(grid.size());
   if (kind == OperatorKind::fft) return std::make_unique<FftInfluence>(grid, c);
-  const double bytes = 32.0 * N * N;  // (2N)² doubles
-  if (bytes > max_dense_bytes) {
-    std::ostringstream msg;
-    msg << "a dense influence matrix for " << grid.size() << " elements would take "
-        << bytes / (1024.0 * 1024 * 1024) << " GiB (32 N^2 bytes), more than the limit of "
-        << max_dense_bytes / (1024.0 * 1024 * 1024) << " GiB; use the FFT operator";
-    throw std::runtime_error(msg.str());
-  }
+  const std::string shortfall = memory_shortfall(
+      {.bytes = 32.0 * N * N,  // (2N)² doubles
+       .what = "a dense influence matrix for " + std::to_string(grid.size()) + " elements",
+       .detail = "(32 N^2 bytes)",
+       .advice = "use the FFT operator",
+       .cap = max_dense_bytes});
+  if (!shortfall.empty()) throw std::runtime_error(shortfall);
   return std::make_unique<DenseInfluence>(grid, c);
 }
 

@@ -4,9 +4,6 @@
 // circles and ellipses), so an element's force does not jump as the boundary moves across it.
 #include "torslip/geometry/grid.hpp"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "torslip/common/memory.hpp"
 
 namespace torslip {
 
@@ -365,14 +364,6 @@ bool overlap_in_cell(const RegionGeometry& gi, const RegionGeometry& gj, const P
 
 }  // namespace
 
-double usable_memory_bytes() {
-  double available = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
-  struct rlimit lim;
-  if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
-    available = std::min(available, static_cast<double>(lim.rlim_cur));
-  return available;
-}
-
 ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfig& grid,
                        double default_friction) {
   if (regions.empty()) throw InputError(Mark{}, "contact", "there are no contact regions");
@@ -414,23 +405,16 @@ ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfi
         << " cells, more than the limit of " << budget << "; choose a larger h or a smaller n";
     throw InputError(grid.mark, "grid", msg.str());
   }
-  // Refuse, before allocating, a grid whose run would not fit: about 1 kB per lattice cell (the
-  // grid, the FFT operator and the solver's vectors; 52 MB measured for 51 940 elements) plus
-  // 80 bytes per cell of the padded (2nx × 2ny) transform lattice, against the smaller of the
-  // machine's memory and this process's address-space limit.
-  {
-    const double estimate = nx * ny * 1000.0 + 4.0 * nx * ny * 80.0;
-    const double available = usable_memory_bytes();
-    if (available > 0.0 && estimate > 0.9 * available) {
-      std::ostringstream msg;
-      msg.precision(3);
-      msg << "the lattice of " << static_cast<long long>(nx) << " x " << static_cast<long long>(ny)
-          << " cells would need about " << estimate / std::ldexp(1.0, 30)
-          << " GiB of memory, more than the " << available / std::ldexp(1.0, 30)
-          << " GiB this process can use; choose a larger h or a smaller n";
-      throw InputError(grid.mark, "grid", msg.str());
-    }
-  }
+  // A run takes about 1 kB per lattice cell (the grid, the FFT operator and the solver's vectors;
+  // docs/PERFORMANCE.md, "The cone solver's cost per load step") plus 80 bytes per cell of the
+  // padded (2nx × 2ny) transform lattice.
+  const std::string shortfall = memory_shortfall(
+      {.bytes = nx * ny * 1000.0 + 4.0 * nx * ny * 80.0,
+       .what = "the lattice of " + std::to_string(static_cast<long long>(nx)) + " x " +
+               std::to_string(static_cast<long long>(ny)) + " cells",
+       .detail = "of memory",
+       .advice = "choose a larger h or a smaller n"});
+  if (!shortfall.empty()) throw InputError(grid.mark, "grid", shortfall);
   g.nx = static_cast<int>(nx);
   g.ny = static_cast<int>(ny);
   const double h = g.h;

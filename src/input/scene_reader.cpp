@@ -782,7 +782,7 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
     solver.method_mark = r.mark(*m.get("method"));
   }
   if (m.has("operator")) {
-    solver.operator_kind = static_cast<OperatorChoice>(
+    solver.operator_kind = static_cast<OperatorKind>(
         r.word(*m.get("operator"), m.path("operator"), "operator", {"auto", "dense", "fft"}));
     solver.operator_mark = r.mark(*m.get("operator"));
   }
@@ -915,7 +915,7 @@ Method resolved_method(const SceneConfig& scene) {
       throw InputError(scene.output.fields_mark, "output.fields",
                        "method axisym records no per-element field: the traction and state maps need the 2D "
                        "grid; use fields: [] with axisym, or method: cone (or auto) for the maps");
-    if (s.operator_kind != OperatorChoice::automatic)
+    if (s.operator_kind != OperatorKind::automatic)
       throw InputError(s.operator_mark, "solver.operator",
                        "method axisym has no influence operator to choose (the rings have their own "
                        "matrix); leave operator out, or use method: cone for the 2D grid");
@@ -926,7 +926,7 @@ Method resolved_method(const SceneConfig& scene) {
   if (m == Method::automatic) {
     why_not = !contact.empty() ? contact
               : fields          ? std::string("it asks for fields in output.fields")
-              : s.operator_kind != OperatorChoice::automatic ? std::string("it sets solver.operator")
+              : s.operator_kind != OperatorKind::automatic ? std::string("it sets solver.operator")
                                                              : std::string();
     m = why_not.empty() ? Method::axisym : Method::cone;
   }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "torslip/solvers/axisym.hpp"
+#include "torslip/common/memory.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/output/recorders.hpp"
@@ -105,31 +106,21 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     return;
   }
   grid_ = build_grid(scene_);
-  OperatorKind kind = OperatorKind::dense;
-  switch (scene_.solver.operator_kind) {
-    case OperatorChoice::dense: kind = OperatorKind::dense; break;
-    case OperatorChoice::fft: kind = OperatorKind::fft; break;
-    case OperatorChoice::automatic:
-      if (scene_.solver.method == Method::paper_lp || scene_.solver.method == Method::paper_nlp) {
-        kind = OperatorKind::dense;  // the seed paper's methods read the assembled matrix
-        break;
-      }
-      // Per load step, not per product: the dense operator lets the cone solver factorise the
-      // reduced Newton matrix, which beats FFT products with conjugate gradients on small grids.
-      kind = grid_.size() <= solver_dense_fft_crossover ? OperatorKind::dense : OperatorKind::fft;
-      break;
+  OperatorKind kind = scene_.solver.operator_kind;
+  if (kind == OperatorKind::automatic) {
+    const bool paper = scene_.solver.method == Method::paper_lp || scene_.solver.method == Method::paper_nlp;
+    // The seed paper's methods read the assembled matrix.
+    kind = paper ? OperatorKind::dense : automatic_operator(grid_.size());
   }
   if (kind == OperatorKind::dense) {
     // The matrix and the cone solver's two work matrices of its size: 96 N² bytes.
-    const double n = grid_.size(), need = 96.0 * n * n;
-    const double available = usable_memory_bytes();
-    if (need > 0.9 * available) {
-      std::ostringstream m;
-      m << std::setprecision(3) << "the dense operator for " << grid_.size() << " elements would need about "
-        << need / std::ldexp(1.0, 30) << " GiB (matrix and solver work space), more than the "
-        << available / std::ldexp(1.0, 30) << " GiB this process can use; use solver.operator: fft or auto";
-      throw InputError(scene_.grid.mark, "grid", m.str());
-    }
+    const double n = grid_.size();
+    const std::string shortfall = memory_shortfall(
+        {.bytes = 96.0 * n * n,
+         .what = "the dense operator for " + std::to_string(grid_.size()) + " elements",
+         .detail = "(matrix and solver work space)",
+         .advice = "use solver.operator: fft or auto"});
+    if (!shortfall.empty()) throw InputError(scene_.grid.mark, "grid", shortfall);
   }
   try {
     A_ = make_influence(grid_, compliance, kind);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "torslip/elastic/operator_kind.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/geometry/grid.hpp"
 
@@ -102,21 +103,13 @@ class FftInfluence final : public InfluenceOperator {
 // of `torslip bench`, docs/PERFORMANCE.md).
 inline constexpr long long fft_thread_min_cells = 512LL * 512;
 
-// Which operator make_influence builds. automatic: dense below dense_fft_crossover elements
-// (its apply is a matrix-vector product and the solvers can read its columns), FFT above.
-enum class OperatorKind { dense, fft, automatic };
-
-// Number of elements from which one FFT apply is faster than one dense apply. Measured on a
-// circle contact (2-core AMD EPYC, shared and loaded; thread CPU time, median of 5; four runs):
-// FFT / dense time 1.21–1.62 at N = 109, 0.87–1.09 at N = 149, 0.72–0.93 at N = 172, 0.05 at
-// N = 1076, 0.004 at N = 10225. Reproduce with the "Crossover" table of `torslip bench`
-// (run_bench in src/bench.cpp, docs/PERFORMANCE.md).
-inline constexpr int dense_fft_crossover = 160;
-
-// Largest dense operator make_influence builds: 32 N² bytes.
+// Largest dense operator make_influence builds: 32 N² bytes (N > 23 170 elements is refused).
 inline constexpr double max_dense_bytes = 16.0 * 1024 * 1024 * 1024;
 
-// Throws std::runtime_error (with the size estimate) for a dense operator above max_dense_bytes.
+// The operator of the kind asked for; automatic takes automatic_operator(grid.size())
+// (torslip/elastic/operator_kind.hpp). Throws std::runtime_error (with the size estimate) for a
+// dense operator above max_dense_bytes or one that would not fit in memory
+// (torslip/common/memory.hpp).
 std::unique_ptr<InfluenceOperator> make_influence(const ContactGrid& grid, const Compliance& c,
                                                   OperatorKind kind);
 

@@ -42,10 +42,6 @@ struct ContactGrid {
   std::vector<double> region_area, region_load;
 };
 
-// Memory this process can use: the smaller of the machine's memory and its address-space limit,
-// bytes. Grids and dense operators that would not fit are refused against it before allocating.
-double usable_memory_bytes();
-
 // Builds the grid: h from grid.h, or (larger extent of the regions' bounding box)/grid.n.
 // Throws InputError (naming the region's mark) for overlapping regions or an empty contact.
 ContactGrid build_grid(const SceneConfig& scene);

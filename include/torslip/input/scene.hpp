@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "torslip/elastic/operator_kind.hpp"
 #include "torslip/errors.hpp"
 
 namespace torslip {
@@ -93,8 +94,6 @@ struct HistoryConfig {
 };
 
 enum class Method { automatic, cone, paper_lp, paper_nlp, axisym };
-// How the influence operator is held: auto picks by size (docs/PERFORMANCE.md).
-enum class OperatorChoice { automatic, dense, fft };
 
 // Rings across the radius on the axisymmetric path when `solver.rings` is left out: the twist of
 // configs/lubkin_axisym.yaml is then 0.0014 % from Lubkin's at 0.3 N·m and within 0.03 % of it at
@@ -106,7 +105,7 @@ inline constexpr int max_rings = 4096;
 
 struct SolverConfig {
   Method method = Method::automatic;
-  OperatorChoice operator_kind = OperatorChoice::automatic;  // key `operator`
+  OperatorKind operator_kind = OperatorKind::automatic;  // key `operator`
   double tolerance = 1.0e-10;  // largest relative violation of the contact conditions accepted
   int max_iterations = 100;    // per (sub-)step
   int max_bisections = 10;     // a failing step is split at most this many times (2^10 sub-steps)

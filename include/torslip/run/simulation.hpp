@@ -84,11 +84,6 @@ class Simulation {
   std::string operator_name_;
 };
 
-// Number of elements above which `solver.operator: auto` takes the FFT operator (time per load
-// step of the cone solver on configs/lubkin.yaml: 132 elements 0.21 s dense, 0.46 s FFT (plans
-// included); 224 elements 0.44 s dense, 0.35 s FFT; 484 elements 2.4 s dense, 1.1 s FFT).
-inline constexpr int solver_dense_fft_crossover = 200;
-
 struct RunOptions {
   std::string hdf5_path;  // empty: the scene's output.file, else outputs/<scene name>.h5
   std::string csv_path;   // empty: the scene's output.csv, else outputs/<scene name>.csv
