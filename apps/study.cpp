@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "torslip/run/simulation.hpp"
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/reference/closed_forms.hpp"
 #include "torslip/reference/scene_reference.hpp"
 

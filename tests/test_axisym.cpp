@@ -20,6 +20,7 @@
 #include "scene_runner.hpp"
 #include "torslip/solvers/axisym.hpp"
 #include "torslip/run/simulation.hpp"
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/reference/closed_forms.hpp"
 #include "study.hpp"

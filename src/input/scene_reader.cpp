@@ -1,321 +1,33 @@
-// The scene file: every key read and checked here, once. Errors name file:line:column (1-based,
-// from yaml-cpp's 0-based marks) and the dotted key path, e.g. `history.segments[2].cycle.steps`.
+// The scene file's sections, each read and checked here, once (docs/SCENE.md). The YAML toolkit
+// (typed reads, known-key maps, marks) is in yaml_reader.hpp; the polygon checks, the history
+// files and the solver-choice policy have files of their own.
 #include "torslip/input/scene.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "history_file.hpp"
+#include "polygon_checks.hpp"
+#include "torslip/input/solver_choice.hpp"
+#include "yaml_reader.hpp"
+
 namespace torslip {
 namespace {
 
 namespace fs = std::filesystem;
-using YAML::Node;
+using namespace input;
 
-// The words of solver.method, in the order of enum Method.
-const char* const method_names[] = {"auto", "cone", "paper-lp", "paper-nlp", "axisym"};
-
-std::string child(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-
-std::string item(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
-
-std::string join(const std::vector<std::string>& words) {
-  std::string s;
-  for (std::size_t i = 0; i < words.size(); ++i) s += (i ? ", " : "") + words[i];
-  return s;
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// Edit distance counting a swap of neighbours as one edit (optimal string alignment),
-// case-insensitive: `E` for `e`, `frction` for `friction` and `cvs` for `csv` are all near.
-std::size_t edit_distance(const std::string& a0, const std::string& b0) {
-  const std::string a = lower(a0), b = lower(b0);
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min(
-          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
-// The known word closest to `word`, if close enough to be a likely typo.
-std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& known) {
-  std::optional<std::string> best;
-  std::size_t best_d = std::max<std::size_t>(1, word.size() / 3) + 1;
-  for (const auto& k : known) {
-    const std::size_t d = edit_distance(word, k);
-    if (d < best_d) best_d = d, best = k;
-  }
-  return best;
-}
-
-std::string unknown_message(const std::string& what, const std::string& word,
-                            const std::vector<std::string>& known) {
-  std::string s = "unknown " + what + " '" + word + "'";
-  if (auto near = nearest(word, known)) s += " (did you mean '" + *near + "'?)";
-  return s + "; expected one of: " + join(known);
-}
-
-std::string describe(const Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      return "nothing";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Scalar:
-      return "'" + n.Scalar() + "'";
-  }
-  return "something else";
-}
-
-std::string_view trim(std::string_view s) {
-  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
-  while (!s.empty() && space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && space(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// A decimal number as written by hand: [+-]digits[.digits][(e|E)[+-]digits], finite.
-// Hexadecimal, inf, nan and YAML 1.1 forms like 1_000 are refused rather than guessed at.
-std::optional<double> parse_number(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') {
-    s.remove_prefix(1);  // from_chars takes no '+'
-    if (!s.empty() && s.front() == '-') return std::nullopt;
-  }
-  std::size_t i = 0;
-  if (i < s.size() && s[i] == '-') ++i;
-  const auto digits = [&] {
-    const std::size_t start = i;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-    return i - start;
-  };
-  std::size_t mantissa = digits();
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    mantissa += digits();
-  }
-  if (mantissa == 0) return std::nullopt;
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (digits() == 0) return std::nullopt;
-  }
-  if (i != s.size()) return std::nullopt;
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-// Reads one scene document; knows the file's name (for marks) and folder (for history files).
-class Reader {
- public:
-  Reader(std::string file, fs::path base_dir)
-      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
-
-  const std::string& file() const { return file_; }
-  const fs::path& base_dir() const { return base_dir_; }
-
-  Mark mark(const Node& n) const {
-    const YAML::Mark m = n.Mark();
-    if (m.is_null()) return Mark{file_, 0, 0};
-    return Mark{file_, m.line + 1, m.column + 1};
-  }
-
-  [[noreturn]] void fail(const Node& at, const std::string& key, const std::string& what) const {
-    throw InputError(mark(at), key, what);
-  }
-
-  double number(const Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a number, got " + describe(n));
-    // A quoted scalar (tag "!") or one tagged !!str is text, even if it looks like a number.
-    const std::string& tag = n.Tag();
-    const bool numeric_tag =
-        tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
-    const auto v = numeric_tag ? parse_number(n.Scalar()) : std::nullopt;
-    if (!v) {
-      fail(n, key,
-           "expected a number, got " + std::string(numeric_tag ? "" : "the text ") + describe(n));
-    }
-    return *v;
-  }
-
-  double positive(const Node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0.0)) fail(n, key, "must be > 0, got " + n.Scalar());
-    return v;
-  }
-
-  // Integer keys take a whole number; 30, 3.0e1 and 30.0 all mean 30, 2.5 is refused.
-  int integer(const Node& n, const std::string& key, int lo, int hi) const {
-    const double v = number(n, key);
-    if (v != std::floor(v)) fail(n, key, "expected a whole number, got " + n.Scalar());
-    if (v < lo || v > hi) {
-      const bool open = hi == std::numeric_limits<int>::max();
-      if (open && v > hi) fail(n, key, "is too large: " + n.Scalar());
-      const std::string range =
-          open ? ">= " + std::to_string(lo)
-               : "between " + std::to_string(lo) + " and " + std::to_string(hi);
-      fail(n, key, "must be " + range + ", got " + n.Scalar());
-    }
-    return static_cast<int>(v);
-  }
-
-  std::string text(const Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected text, got " + describe(n));
-    return n.Scalar();
-  }
-
-  // One of a fixed set of words, e.g. a shape or a solver method.
-  std::size_t word(const Node& n, const std::string& key, const std::string& what,
-                   const std::vector<std::string>& words) const {
-    if (!n.IsScalar()) fail(n, key, "expected one of " + join(words) + ", got " + describe(n));
-    const auto it = std::find(words.begin(), words.end(), n.Scalar());
-    if (it == words.end()) fail(n, key, unknown_message(what, n.Scalar(), words));
-    return static_cast<std::size_t>(it - words.begin());
-  }
-
-  Eigen::Vector2d pair(const Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 2) {
-      std::string got = describe(n);
-      if (n.IsSequence()) got = "a list of " + std::to_string(n.size());
-      fail(n, key, "expected a pair [x, y] of numbers, got " + got);
-    }
-    return {number(n[0], item(key, 0)), number(n[1], item(key, 1))};
-  }
-
-  Node sequence(const Node& n, const std::string& key, const std::string& of) const {
-    if (!n.IsSequence()) fail(n, key, "expected a list of " + of + ", got " + describe(n));
-    if (n.size() == 0) fail(n, key, "the list of " + of + " is empty");
-    return n;
-  }
-
- private:
-  std::string file_;
-  fs::path base_dir_;
-};
-
-// A map whose keys are all known: unknown or repeated keys are refused when it is made.
-class Map {
- public:
-  Map(const Reader& r, const Node& node, std::string path, std::vector<std::string> known,
-      const std::string& noun = "key")
-      : r_(r), node_(node), path_(std::move(path)) {
-    if (!node.IsMap()) {
-      r.fail(node, path_,
-             "expected a map with keys among " + join(known) + ", got " + describe(node));
-    }
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      // Copies: the iterator hands out a temporary pair of handles.
-      const Node k = it->first, value = it->second;
-      if (!k.IsScalar()) r.fail(k, path_, "a key must be a plain name, got " + describe(k));
-      const std::string name = k.Scalar();
-      if (std::find(known.begin(), known.end(), name) == known.end()) {
-        r.fail(k, child(path_, name), unknown_message(noun, name, known));
-      }
-      if (has(name)) r.fail(k, child(path_, name), "the key '" + name + "' is given twice");
-      // No key of a scene may be left empty; the mark of an empty value is wherever the parser
-      // went next, so point at the key instead.
-      if (value.IsNull()) r.fail(k, child(path_, name), "the key '" + name + "' has no value");
-      entries_.push_back({name, k, value});
-    }
-  }
-
-  const Node& node() const { return node_; }
-  const std::string& path() const { return path_; }
-  std::string path(const std::string& key) const { return child(path_, key); }
-  std::size_t size() const { return entries_.size(); }
-  const std::string& key_at(std::size_t i) const { return entries_[i].key; }
-  const Node& key_node_at(std::size_t i) const { return entries_[i].key_node; }
-
-  bool has(const std::string& key) const { return find(key) != nullptr; }
-
-  std::optional<Node> get(const std::string& key) const {
-    if (const Entry* e = find(key)) return e->value;
-    return std::nullopt;
-  }
-
-  const Node& key_node(const std::string& key) const { return find(key)->key_node; }
-
-  Node require(const std::string& key) const {
-    if (const Entry* e = find(key)) return e->value;
-    r_.fail(node_, path(key), "missing key '" + key + "'");
-  }
-
-  // Reading helpers for the common cases.
-  double number(const std::string& key) const { return r_.number(require(key), path(key)); }
-  double positive(const std::string& key) const { return r_.positive(require(key), path(key)); }
-  int integer(const std::string& key, int lo, int hi = std::numeric_limits<int>::max()) const {
-    return r_.integer(require(key), path(key), lo, hi);
-  }
-  double number_or(const std::string& key, double fallback) const {
-    return has(key) ? number(key) : fallback;
-  }
-
- private:
-  struct Entry {
-    std::string key;
-    Node key_node, value;
-  };
-  const Entry* find(const std::string& key) const {
-    for (const auto& e : entries_)
-      if (e.key == key) return &e;
-    return nullptr;
-  }
-
-  const Reader& r_;
-  Node node_;
-  std::string path_;
-  std::vector<Entry> entries_;
-};
-
-// Exactly one of `choices` present in `m`; returns its index.
-std::size_t exactly_one(const Reader& r, const Map& m, const std::vector<std::string>& choices) {
-  std::vector<std::size_t> present;
-  for (std::size_t i = 0; i < choices.size(); ++i)
-    if (m.has(choices[i])) present.push_back(i);
-  std::string options;
-  for (std::size_t i = 0; i < choices.size(); ++i)
-    options += (i == 0 ? "'" : i + 1 == choices.size() ? " or '" : ", '") + choices[i] + "'";
-  if (present.empty()) r.fail(m.node(), m.path(), "missing key: give exactly one of " + options);
-  if (present.size() > 1) {
-    r.fail(m.key_node(choices[present[1]]), m.path(),
-           "give exactly one of " + options + ", not '" + choices[present[0]] + "' and '" +
-               choices[present[1]] + "'");
-  }
-  return present.front();
-}
 
 // ---------------------------------------------------------------------------------------------
 // bodies
@@ -360,71 +72,6 @@ void read_bodies(const Reader& r, const Node& n, SceneConfig& scene) {
 
 // ---------------------------------------------------------------------------------------------
 // contact
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// c lies on the closed segment ab, given that the three are collinear.
-bool within(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
-}
-
-// Closed segments pq and uv share at least one point.
-bool segments_meet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& u,
-                   const Eigen::Vector2d& v) {
-  const double d1 = cross(u, v, p), d2 = cross(u, v, q);
-  const double d3 = cross(p, q, u), d4 = cross(p, q, v);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  return (d1 == 0 && within(u, v, p)) || (d2 == 0 && within(u, v, q)) ||
-         (d3 == 0 && within(p, q, u)) || (d4 == 0 && within(p, q, v));
-}
-
-// A simple polygon of non-zero area: the grid builder integrates the pressure over its inside,
-// which is ill-defined for a polygon that crosses itself.
-void check_polygon(const Reader& r, const Node& list, const std::string& key,
-                   const std::vector<Eigen::Vector2d>& v) {
-  const std::size_t n = v.size();
-  const auto edge = [&](std::size_t i) {
-    return "edge " + std::to_string(i) + "-" + std::to_string((i + 1) % n);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (v[i] == v[(i + 1) % n]) {
-      r.fail(list[(i + 1) % n], item(key, (i + 1) % n),
-             "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
-                 " coincide (the polygon closes by itself: do not repeat the first vertex)");
-    }
-  }
-  // All vertices on one line (the fan from vertex 0 spans no area): say so before the edges
-  // are found to overlap.
-  double fan = 0.0, extent = 0.0;
-  for (std::size_t i = 1; i < n; ++i) {
-    extent = std::max(extent, (v[i] - v[0]).cwiseAbs().maxCoeff());
-    if (i + 1 < n) fan += std::abs(cross(v[0], v[i], v[i + 1]));
-  }
-  if (fan <= 1e-12 * extent * extent) r.fail(list, key, "the polygon has zero area");
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const Eigen::Vector2d &p = v[i], &q = v[(i + 1) % n], &u = v[j], &w = v[(j + 1) % n];
-      if (j == i + 1 || (i == 0 && j == n - 1)) {
-        // Neighbouring edges share one vertex; they may only meet there, so they must not fold
-        // back onto each other.
-        const Eigen::Vector2d& s = (j == i + 1) ? q : p;
-        const Eigen::Vector2d& a = (j == i + 1) ? p : q;
-        const Eigen::Vector2d& b = (j == i + 1) ? w : u;
-        if (cross(s, a, b) == 0.0 && (a - s).dot(b - s) > 0.0) {
-          r.fail(list, key,
-                 edge(i) + " and " + edge(j) + " overlap: the polygon must not intersect itself");
-        }
-      } else if (segments_meet(p, q, u, w)) {
-        r.fail(list, key,
-               edge(i) + " and " + edge(j) + " meet: the polygon must not intersect itself");
-      }
-    }
-  }
-}
 
 PressureConfig read_pressure(const Reader& r, const Node& n, const std::string& path, Shape shape,
                              const std::string& shape_name) {
@@ -543,128 +190,31 @@ void read_grid(const Reader& r, const Node& n, GridConfig& grid) {
 // ---------------------------------------------------------------------------------------------
 // history
 
-// A history file: one number per line (blank lines and lines starting with # skipped), or a CSV
-// whose header row names a column `value`.
-std::vector<double> read_history_file(const Reader& r, const Node& path_node,
-                                      const std::string& key, const std::string& written) {
-  fs::path file = written;
-  if (file.is_relative()) file = (r.base_dir() / file).lexically_normal();
-  const std::string name = file.string();
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) {
-    r.fail(path_node, key,
-           fs::exists(file, ec) ? "the history file '" + name + "' is not a regular file"
-                                : "the history file '" + name + "' does not exist");
-  }
-  std::ifstream in(file);
-  if (!in) r.fail(path_node, key, "cannot read the history file '" + name + "'");
-
-  const auto bad = [&](int line, int column, const std::string& what) {
-    throw InputError(Mark{name, line, column}, "value", what);
-  };
-
-  std::vector<double> values;
-  enum class Format { unknown, plain, csv } format = Format::unknown;
-  std::size_t value_column = 0;
-  std::string line;
-  for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
-    const std::string_view content = trim(line);
-    if (content.empty() || content.front() == '#') continue;
-    const int first_column = static_cast<int>(content.data() - line.data()) + 1;
-
-    if (format == Format::unknown) {
-      if (parse_number(content)) {
-        format = Format::plain;
-      } else {
-        // Not a number: it has to be a CSV header naming the `value` column.
-        std::size_t column = 0, start = 0;
-        bool found = false;
-        while (true) {
-          const std::size_t comma = line.find(',', start);
-          std::string_view field = trim(std::string_view(line).substr(
-              start, comma == std::string::npos ? std::string::npos : comma - start));
-          if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
-            field = field.substr(1, field.size() - 2);
-          if (field == "value") {
-            value_column = column;
-            found = true;
-            break;
-          }
-          if (comma == std::string::npos) break;
-          start = comma + 1;
-          ++column;
-        }
-        if (!found) {
-          bad(lineno, first_column,
-              "expected a number, or a CSV header with a column named 'value'; got '" +
-                  std::string(content) + "'");
-        }
-        format = Format::csv;
-        continue;
-      }
-    }
-
-    if (format == Format::plain) {
-      const auto v = parse_number(content);
-      if (!v)
-        bad(lineno, first_column,
-            "expected one number per line, got '" + std::string(content) + "'");
-      values.push_back(*v);
-      continue;
-    }
-
-    // CSV row: pick the `value` field.
-    std::size_t start = 0;
-    for (std::size_t c = 0; c < value_column; ++c) {
-      const std::size_t comma = line.find(',', start);
-      if (comma == std::string::npos) {
-        bad(lineno, first_column,
-            "the row has " + std::to_string(c + 1) + " column(s); 'value' is column " +
-                std::to_string(value_column + 1));
-      }
-      start = comma + 1;
-    }
-    const std::size_t comma = line.find(',', start);
-    const std::string_view raw = std::string_view(line).substr(
-        start, comma == std::string::npos ? std::string::npos : comma - start);
-    std::string_view field = trim(raw);
-    const int column = static_cast<int>(start + (raw.empty() ? 0 : field.data() - raw.data())) + 1;
-    if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
-      field = field.substr(1, field.size() - 2);
-    const auto v = parse_number(field);
-    if (!v) bad(lineno, column, "expected a number, got '" + std::string(field) + "'");
-    values.push_back(*v);
-  }
-  if (in.bad()) r.fail(path_node, key, "error while reading the history file '" + name + "'");
-  if (values.empty()) r.fail(path_node, key, "the history file '" + name + "' holds no values");
-  return values;
-}
-
 std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key);
 
-SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& path) {
-  const std::vector<std::string> kinds = {"ramp", "hold", "cycle", "table", "file", "repeat"};
-  if (!n.IsMap()) {
-    r.fail(n, path,
-           "expected a map with one key, the segment's kind (" + join(kinds) + "), got " +
-               describe(n));
+// A cycle segment's body: amplitude, mean, cycles, steps per cycle, wave shape and growth.
+void read_cycle(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
+  const Map m(r, body, bp, {"amplitude", "mean", "cycles", "steps_per_cycle", "shape", "growth"});
+  s.amplitude = m.number("amplitude");
+  s.mean = m.number_or("mean", 0.0);
+  s.cycles = m.integer("cycles", 1);
+  if (m.has("shape")) {
+    s.shape = static_cast<SegmentConfig::Wave>(
+        r.word(*m.get("shape"), m.path("shape"), "wave shape", {"sine", "triangle"}));
   }
-  const Map e(r, n, path, kinds, "segment kind");
-  if (e.size() == 0) r.fail(n, path, "empty segment; give one of " + join(kinds));
-  if (e.size() > 1) {
-    r.fail(e.key_node_at(1), e.path(e.key_at(1)),
-           "a segment has one kind, found '" + e.key_at(0) + "' and '" + e.key_at(1) +
-               "' (start each segment with its own '-')");
+  // A triangle needs its two peaks and two zero crossings sampled at least once.
+  s.steps_per_cycle =
+      m.integer("steps_per_cycle", s.shape == SegmentConfig::Wave::triangle ? 4 : 2);
+  s.growth = m.has("growth") ? m.positive("growth") : 1.0;
+  const double last = std::abs(s.amplitude) * std::pow(s.growth, s.cycles - 1);
+  if (!std::isfinite(last)) {
+    r.fail(*m.get("growth"), m.path("growth"),
+           "the amplitude of the last cycle overflows (amplitude*growth^(cycles-1))");
   }
-  SegmentConfig s;
-  s.mark = r.mark(n);
-  const std::string& kind = e.key_at(0);
-  const Node body = e.require(kind);
-  const std::string bp = e.path(kind);
-  s.kind =
-      static_cast<SegmentConfig::Kind>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin());
+}
 
+// The body of a segment whose kind is already known (s.kind), at key path `bp`.
+void read_segment_body(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
   switch (s.kind) {
     case SegmentConfig::Kind::ramp: {
       const Map m(r, body, bp, {"to", "steps"});
@@ -677,27 +227,9 @@ SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& pa
       s.steps = m.integer("steps", 1);
       break;
     }
-    case SegmentConfig::Kind::cycle: {
-      const Map m(r, body, bp,
-                  {"amplitude", "mean", "cycles", "steps_per_cycle", "shape", "growth"});
-      s.amplitude = m.number("amplitude");
-      s.mean = m.number_or("mean", 0.0);
-      s.cycles = m.integer("cycles", 1);
-      if (m.has("shape")) {
-        s.shape = static_cast<SegmentConfig::Wave>(
-            r.word(*m.get("shape"), m.path("shape"), "wave shape", {"sine", "triangle"}));
-      }
-      // A triangle needs its two peaks and two zero crossings sampled at least once.
-      s.steps_per_cycle =
-          m.integer("steps_per_cycle", s.shape == SegmentConfig::Wave::triangle ? 4 : 2);
-      s.growth = m.has("growth") ? m.positive("growth") : 1.0;
-      const double last = std::abs(s.amplitude) * std::pow(s.growth, s.cycles - 1);
-      if (!std::isfinite(last)) {
-        r.fail(*m.get("growth"), m.path("growth"),
-               "the amplitude of the last cycle overflows (amplitude*growth^(cycles-1))");
-      }
+    case SegmentConfig::Kind::cycle:
+      read_cycle(r, body, bp, s);
       break;
-    }
     case SegmentConfig::Kind::table: {
       const Map m(r, body, bp, {"values"});
       const std::string key = m.path("values");
@@ -721,6 +253,30 @@ SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& pa
       break;
     }
   }
+}
+
+SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& path) {
+  const std::vector<std::string> kinds = {"ramp", "hold", "cycle", "table", "file", "repeat"};
+  if (!n.IsMap()) {
+    r.fail(n, path,
+           "expected a map with one key, the segment's kind (" + join(kinds) + "), got " +
+               describe(n));
+  }
+  const Map e(r, n, path, kinds, "segment kind");
+  if (e.size() == 0) r.fail(n, path, "empty segment; give one of " + join(kinds));
+  if (e.size() > 1) {
+    r.fail(e.key_node_at(1), e.path(e.key_at(1)),
+           "a segment has one kind, found '" + e.key_at(0) + "' and '" + e.key_at(1) +
+               "' (start each segment with its own '-')");
+  }
+  SegmentConfig s;
+  s.mark = r.mark(n);
+  const std::string& kind = e.key_at(0);
+  const Node body = e.require(kind);
+  const std::string bp = e.path(kind);
+  s.kind =
+      static_cast<SegmentConfig::Kind>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin());
+  read_segment_body(r, body, bp, s);
   return s;
 }
 
@@ -778,7 +334,7 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
   solver.mark = r.mark(n);
   if (m.has("method")) {
     solver.method = static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",
-                                               std::vector<std::string>(std::begin(method_names), std::end(method_names))));
+                                               std::vector<std::string>(method_words.begin(), method_words.end())));
     solver.method_mark = r.mark(*m.get("method"));
   }
   if (m.has("operator")) {
@@ -866,10 +422,6 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   return scene;
 }
 
-}  // namespace
-
-namespace {
-
 // Counts documents and remembers where the last one starts; the values themselves are not needed.
 struct DocumentCounter final : YAML::EventHandler {
   int documents = 0;
@@ -886,58 +438,6 @@ struct DocumentCounter final : YAML::EventHandler {
 };
 
 }  // namespace
-
-std::string axisymmetric_contact_obstacle(const SceneConfig& scene) {
-  if (scene.contact.hertz) return "";
-  const auto& regions = scene.contact.regions;
-  if (regions.size() != 1)
-    return "the contact has " + std::to_string(regions.size()) + " regions, not one circle";
-  const char* shapes[] = {"circle", "ellipse", "rectangle", "polygon"};
-  if (regions[0].shape != Shape::circle)
-    return std::string("the contact is a ") + shapes[static_cast<int>(regions[0].shape)] + ", not a circle";
-  return "";  // a circle takes uniform or Hertz pressure only, both axisymmetric
-}
-
-Method resolved_method(const SceneConfig& scene) {
-  const SolverConfig& s = scene.solver;
-  if (s.rings > max_rings)  // the scene file refuses it; a study's --grids may ask for it
-    throw InputError(s.rings_mark, "solver.rings",
-                     "must be between 2 and " + std::to_string(max_rings) + ", got " + std::to_string(s.rings));
-  const bool fields = scene.output.traction || scene.output.state;
-  const std::string contact = axisymmetric_contact_obstacle(scene);
-  if (s.method == Method::axisym) {
-    if (!contact.empty())
-      throw InputError(s.method_mark, "solver.method",
-                       "axisym solves one circle with an axisymmetric pressure in rings (contact.hertz, or a "
-                       "single circle region with uniform or Hertz pressure), but " + contact +
-                           "; use method: cone (or auto) for this contact");
-    if (fields)
-      throw InputError(scene.output.fields_mark, "output.fields",
-                       "method axisym records no per-element field: the traction and state maps need the 2D "
-                       "grid; use fields: [] with axisym, or method: cone (or auto) for the maps");
-    if (s.operator_kind != OperatorKind::automatic)
-      throw InputError(s.operator_mark, "solver.operator",
-                       "method axisym has no influence operator to choose (the rings have their own "
-                       "matrix); leave operator out, or use method: cone for the 2D grid");
-    return Method::axisym;
-  }
-  Method m = s.method;
-  std::string why_not;  // why auto keeps the 2D grid
-  if (m == Method::automatic) {
-    why_not = !contact.empty() ? contact
-              : fields          ? std::string("it asks for fields in output.fields")
-              : s.operator_kind != OperatorKind::automatic ? std::string("it sets solver.operator")
-                                                             : std::string();
-    m = why_not.empty() ? Method::axisym : Method::cone;
-  }
-  if (m != Method::axisym && s.rings > 0)
-    throw InputError(s.rings_mark, "solver.rings",
-                     "rings apply to the axisymmetric ring path, which this scene does not take (" +
-                         (why_not.empty() ? "solver.method is " + std::string(method_names[static_cast<int>(m)])
-                                          : why_not) +
-                         "); leave rings out, or see solver.method: axisym in docs/SCENE.md");
-  return m;
-}
 
 SceneConfig parse_scene(const std::string& text, const std::string& name,
                         const std::string& base_dir) {

@@ -13,6 +13,7 @@
 
 #include "torslip/solvers/axisym.hpp"
 #include "torslip/common/memory.hpp"
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/output/recorders.hpp"

@@ -2,6 +2,7 @@
 // Every key of the scene file is read here and nowhere else; an unknown key is an error.
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,11 +95,14 @@ struct HistoryConfig {
 };
 
 enum class Method { automatic, cone, paper_lp, paper_nlp, axisym };
+// The words of solver.method, in the order of enum Method.
+inline constexpr std::array<const char*, 5> method_words = {"auto", "cone", "paper-lp",
+                                                            "paper-nlp", "axisym"};
 
-// Rings across the radius on the axisymmetric path when `solver.rings` is left out: the twist of
-// configs/lubkin_axisym.yaml is then 0.0014 % from Lubkin's at 0.3 N·m and within 0.03 % of it at
-// every step of the ramp (Axisym.LubkinRampWithTheDefaultRings, docs/VALIDATION.md), and the
-// set-up and the 30 steps take about 0.02 s (docs/VALIDATION.md).
+// Rings across the radius on the axisymmetric path when `solver.rings` is left out: enough that
+// the twist of the Lubkin ramp stays within 0.05 % of Lubkin's at every step (the test
+// Axisym.LubkinRampWithTheDefaultRings holds it), at a cost far below the 2D grid's
+// (docs/VALIDATION.md, "The Lubkin ramp in rings").
 inline constexpr int default_rings = 100;
 // Largest accepted solver.rings (the influence matrix is n² doubles: 134 MB at 4096).
 inline constexpr int max_rings = 4096;
@@ -137,17 +141,7 @@ struct SceneConfig {
   OutputConfig output;
 };
 
-// Why the contact cannot be solved in rings (empty when it can): it must be one circle with an
-// axisymmetric pressure, that is contact.hertz or a single circle region (uniform or Hertz pressure).
-std::string axisymmetric_contact_obstacle(const SceneConfig& scene);
-
-// The step solver the scene runs with: `auto` becomes `axisym` when the contact can be solved in
-// rings, no per-element field is asked for (output.fields: traction and state maps need the 2D
-// grid) and solver.operator is left at auto (an explicit operator asks for the 2D grid), and `cone`
-// otherwise. Throws InputError for a choice that cannot hold: `axisym` on a scene that is not
-// axisymmetric (key solver.method), with fields (output.fields) or an explicit operator
-// (solver.operator); `solver.rings` on a scene that runs on the 2D grid (solver.rings).
-Method resolved_method(const SceneConfig& scene);
+// The solver-choice policy (resolved_method) is in torslip/input/solver_choice.hpp.
 
 // Reads and validates a scene file. Throws InputError naming file:line:column and the key.
 SceneConfig load_scene(const std::string& path);
