@@ -25,6 +25,7 @@
 #include "torslip/history/history.hpp"
 #include "torslip/reference/closed_forms.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
 

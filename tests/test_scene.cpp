@@ -11,6 +11,7 @@
 
 #include "adaptive_quadrature.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 
 namespace torslip {
 namespace {

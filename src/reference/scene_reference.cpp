@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "torslip/reference/closed_forms.hpp"
-#include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 
 namespace torslip {
 

@@ -8,18 +8,8 @@
 
 namespace torslip {
 
-// Hertz theory for two spheres (R2 = inf: sphere on a flat).
-struct HertzSolution {
-  double R = 0.0;      // effective radius 1/R = 1/R1 + 1/R2, m
-  double Estar = 0.0;  // contact modulus 1/E* = (1-ν1²)/E1 + (1-ν2²)/E2, Pa
-  double a = 0.0;      // contact radius, m
-  double p0 = 0.0;     // peak pressure 3P/(2πa²), Pa
-  double P = 0.0;      // normal load, N
-};
-HertzSolution hertz_spheres(const BodyConfig& b1, const BodyConfig& b2, double R1, double R2,
-                            double P);
-
-// The regions of the scene; a Hertz contact becomes one circle of radius a with Hertz pressure.
+// The regions of the scene; a Hertz contact becomes one circle of radius a with Hertz pressure
+// (torslip/geometry/hertz.hpp).
 std::vector<RegionConfig> contact_regions(const SceneConfig& scene);
 
 struct ContactGrid {
@@ -34,7 +24,7 @@ struct ContactGrid {
   Eigen::VectorXd pressure;     // P / area, Pa
   Eigen::VectorXd friction;     // Coulomb coefficient f_k
   Eigen::VectorXi region;       // index into the regions
-  // Rings of the axisymmetric path only (include/torslip/axisym.hpp), else empty: inner and
+  // Rings of the axisymmetric path only (torslip/solvers/axisym.hpp), else empty: inner and
   // outer radius of each ring about the circle's centre (x0, y0), m.
   Eigen::VectorXd r_inner, r_outer;
   int size() const { return static_cast<int>(x.size()); }
@@ -43,7 +33,8 @@ struct ContactGrid {
 };
 
 // Builds the grid: h from grid.h, or (larger extent of the regions' bounding box)/grid.n.
-// Throws InputError (naming the region's mark) for overlapping regions or an empty contact.
+// Throws InputError (naming the region's mark) for overlapping regions or an empty contact, and
+// (at grid) for a lattice that would not fit in memory (torslip/common/memory.hpp).
 ContactGrid build_grid(const SceneConfig& scene);
 ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfig& grid,
                        double default_friction);

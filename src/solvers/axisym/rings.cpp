@@ -9,6 +9,7 @@
 
 #include "common/quadrature.hpp"
 #include "torslip/elastic/influence.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/input/solver_choice.hpp"
 
 namespace torslip {
