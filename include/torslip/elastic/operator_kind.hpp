@@ -4,7 +4,8 @@
 namespace torslip {
 
 // The scene key solver.operator and make_influence's argument; `automatic` resolves by
-// automatic_operator below (the seed paper's methods always take the dense one, src/run).
+// automatic_operator below, except that the Simulation gives the seed paper's methods, which read
+// the assembled matrix, the dense one at any size (src/run/simulation.cpp).
 enum class OperatorKind { automatic, dense, fft };
 
 // Largest contact, in elements, that `auto` holds as a dense matrix. The choice is made per load
