@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/run/simulation.hpp"
 #include "torslip/reference/closed_forms.hpp"
 #include "torslip/reference/scene_reference.hpp"
@@ -102,7 +103,7 @@ SceneConfig row_scene(const SceneConfig& base, Method method, int n, bool& rings
   if (method == Method::axisym) {
     // The study records no field, and the rings have no operator to choose.
     scene.output.traction = scene.output.state = false;
-    scene.solver.operator_kind = OperatorChoice::automatic;
+    scene.solver.operator_kind = OperatorKind::automatic;
   }
   rings = resolved_method(scene) == Method::axisym;
   if (rings) scene.solver.rings = n;

@@ -15,6 +15,7 @@
 
 #include "fixtures.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/reference/closed_forms.hpp"
@@ -31,7 +32,7 @@ inline std::string extreme_scene(const std::string& name) {
 // stands (solver.max_bisections 0).
 inline SceneConfig as_tested(SceneConfig s) {
   s.solver.method = Method::cone;
-  s.solver.operator_kind = OperatorChoice::dense;
+  s.solver.operator_kind = OperatorKind::dense;
   s.solver.max_bisections = 0;
   return s;
 }

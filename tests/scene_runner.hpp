@@ -8,6 +8,7 @@
 
 #include "fixtures.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/reference/closed_forms.hpp"
 #include "torslip/run/simulation.hpp"
@@ -71,7 +72,7 @@ inline SceneConfig spheres(int n, HistoryConfig history) {
   s.grid.n = n;
   s.history = std::move(history);
   s.solver.method = Method::cone;
-  s.solver.operator_kind = OperatorChoice::dense;
+  s.solver.operator_kind = OperatorKind::dense;
   s.solver.tolerance = 1.0e-10;
   return s;
 }

@@ -14,6 +14,7 @@
 #include "axisym_scenes.hpp"
 #include "cli_runner.hpp"
 #include "study.hpp"
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/run/simulation.hpp"
 
 using namespace torslip;

@@ -26,14 +26,14 @@ SceneConfig two_regions(HistoryConfig history) {
   SceneConfig s = fixture_scene("two_regions.yaml");
   s.grid.h = 0.0002;
   s.history = std::move(history);
-  s.solver.operator_kind = OperatorChoice::fft;
+  s.solver.operator_kind = OperatorKind::fft;
   return s;
 }
 
 // The seed paper's spheres, 110 elements across (9 500 elements), with FFT products.
 SceneConfig spheres_110(HistoryConfig history) {
   SceneConfig s = spheres(110, std::move(history));
-  s.solver.operator_kind = OperatorChoice::fft;
+  s.solver.operator_kind = OperatorKind::fft;
   return s;
 }
 

@@ -35,7 +35,7 @@ SceneConfig sphere_at_03() { return torslip::testing::spheres(10, moments({table
 // elements across, moments 33 … 87 N·m (tests/fixtures/two_squares.yaml), on the assembled operator.
 SceneConfig squares_scene() {
   SceneConfig s = torslip::testing::fixture_scene("two_squares.yaml");
-  s.solver.operator_kind = OperatorChoice::dense;
+  s.solver.operator_kind = OperatorKind::dense;
   return s;
 }
 

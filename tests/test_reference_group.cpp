@@ -15,6 +15,7 @@
 #include "fixtures.hpp"
 #include "hdf5_reading.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/reference/closed_forms.hpp"
 #include "torslip/run/run_scene.hpp"

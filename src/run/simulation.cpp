@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "torslip/solvers/axisym.hpp"
+#include "torslip/common/memory.hpp"
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/geometry/grid.hpp"
@@ -65,32 +67,24 @@ void solve_split(StepSolver& solver, const ContactState& from, double from_value
   solve_split(solver, half, mid, to_value, control, depth + 1, max_depth, to, out);
 }
 
-// The operator `solver.operator` asks for; auto weighs the cost per load step, not per product.
+// The operator `solver.operator` asks for; auto weighs the cost per load step (automatic_operator).
 OperatorKind operator_kind(const SolverConfig& solver, int elements) {
-  switch (solver.operator_kind) {
-    case OperatorChoice::dense: return OperatorKind::dense;
-    case OperatorChoice::fft: return OperatorKind::fft;
-    case OperatorChoice::automatic: break;
-  }
-  if (solver.method == Method::paper_lp || solver.method == Method::paper_nlp)
-    return OperatorKind::dense;  // the seed paper's methods read the assembled matrix
-  // Per load step, not per product: the dense operator lets the cone solver factorise the
-  // reduced Newton matrix, which beats FFT products with conjugate gradients on small grids.
-  return elements <= solver_dense_fft_crossover ? OperatorKind::dense : OperatorKind::fft;
+  if (solver.operator_kind != OperatorKind::automatic) return solver.operator_kind;
+  // The seed paper's methods read the assembled matrix.
+  const bool paper = solver.method == Method::paper_lp || solver.method == Method::paper_nlp;
+  return paper ? OperatorKind::dense : automatic_operator(elements);
 }
 
 // The matrix and the cone solver's two work matrices of its size: 96 N² bytes, refused where they
 // would not fit in the memory this process can use.
 void check_dense_memory(const SceneConfig& scene, int elements) {
-  const double n = elements, need = 96.0 * n * n;
-  const double available = usable_memory_bytes();
-  if (need > 0.9 * available) {
-    std::ostringstream m;
-    m << std::setprecision(3) << "the dense operator for " << elements << " elements would need about "
-      << need / std::ldexp(1.0, 30) << " GiB (matrix and solver work space), more than the "
-      << available / std::ldexp(1.0, 30) << " GiB this process can use; use solver.operator: fft or auto";
-    throw InputError(scene.grid.mark, "grid", m.str());
-  }
+  const double n = elements;
+  const std::string shortfall =
+      memory_shortfall({.bytes = 96.0 * n * n,
+                        .what = "the dense operator for " + std::to_string(elements) + " elements",
+                        .detail = "(matrix and solver work space)",
+                        .advice = "use solver.operator: fft or auto"});
+  if (!shortfall.empty()) throw InputError(scene.grid.mark, "grid", shortfall);
 }
 
 }  // namespace
