@@ -5,7 +5,6 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,7 +28,7 @@ struct RunCommand {
 
 struct StudyCommand {
   CLI::App* app = nullptr;
-  std::string config, grids = "8,12,16,24,32,48,64,96", solvers = "cone";
+  std::string config, grids = "8,12,16,24,32,48,64,96", solvers = "cone", repeat = "1";
   torslip::StudyOptions opt;
   bool no_plot = false;
 };
@@ -53,12 +52,14 @@ void add_study(CLI::App& app, StudyCommand& c) {
   CLI::App* study = c.app =
       app.add_subcommand("study", "error against run time: the scene on several grids and solvers");
   torslip::StudyOptions& sopt = c.opt;
-  study->add_option("CONFIG", c.config, "scene file (YAML) with a closed-form reference")->required();
+  study->add_option("CONFIG", c.config, "scene file (YAML)")->required();
   study->add_option("--grids", c.grids, "elements across (axisym: rings across the radius), comma-separated")->capture_default_str();
   study->add_option("--solvers", c.solvers, "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")->capture_default_str();
-  study->add_option("--repeat", sopt.repeat, "runs per row; the median wall time is kept")->capture_default_str();
+  study->add_option("--repeat", c.repeat, "runs per row; the median wall time is kept")->capture_default_str();
   study->add_option("-o,--output", sopt.csv, "CSV table (default outputs/<scene>_study.csv)");
-  study->add_flag("--richardson", sopt.richardson, "add the Richardson-extrapolated final twist error");
+  study->add_flag("--richardson", sopt.richardson,
+                  "closed form: add the Richardson-extrapolated final twist error (a scene without one is "
+                  "always measured against the Richardson limit of its finest grids)");
   study->add_option("--plot-dir", sopt.plot_dir, "folder for the error-against-time plot (default: beside the CSV)");
   study->add_flag("--no-plot", c.no_plot, "write the table only");
 }
@@ -76,28 +77,16 @@ int run_command(const RunCommand& c) {
 }
 
 int study_command(StudyCommand& c) {
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    for (std::string item; std::getline(ss, item, ',');)
-      if (!item.empty()) out.push_back(item);
-    return out;
-  };
   torslip::StudyOptions& sopt = c.opt;
-  sopt.grids.clear();
-  for (const std::string& g : split(c.grids)) {
-    try {
-      sopt.grids.push_back(std::stoi(g));
-    } catch (const std::exception&) {
-      std::cerr << "torslip study: --grids: '" << g << "' is not an integer\n";
-      return torslip::exit_bad_input;
-    }
-    if (sopt.grids.back() < 2) {
-      std::cerr << "torslip study: --grids: " << g << " is below 2 elements across\n";
-      return torslip::exit_bad_input;
-    }
+  // Every command-line value is checked before the scene is read or anything runs.
+  try {
+    sopt.grids = torslip::parse_study_grids(c.grids);
+    sopt.solvers = torslip::parse_study_solvers(c.solvers);
+    sopt.repeat = torslip::parse_study_repeat(c.repeat);
+  } catch (const torslip::StudyOptionError& e) {
+    std::cerr << "torslip study: " << e.what() << "\n";
+    return torslip::exit_bad_input;
   }
-  sopt.solvers = split(c.solvers);
   if (!c.no_plot) sopt.plot_script = std::string(TORSLIP_SOURCE_DIR) + "/scripts/plot.py";
   const torslip::SceneConfig scene = torslip::load_scene(c.config);
   return torslip::run_study(scene, sopt, std::cout, std::cerr);

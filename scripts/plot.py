@@ -26,8 +26,10 @@ the relative twist of the pair (G_pair = (1/G1 + 1/G2)^-1, a rigid body contribu
 --steps takes step indices (the /series/step values; negative counts from the end). By default a few
 steps spread over the run including the last, or the first turning points for a cyclic history.
 
---study STUDY.csv (columns solver, grid_n, elements, wall_time, twist_error_final) plots |twist error|
-against wall time, log-log, one line per solver, into <stem>_error_vs_time.png.
+--study STUDY.csv (columns solver, grid_n, elements, wall_time and twist_error_final, or error_final with
+quantity and reference for a table of `torslip study` on a scene without a closed form under moment
+control) plots the error at the last step against wall time, log-log, one line per solver, into
+<stem>_error_vs_time.png.
 
 Needs only numpy, h5py and matplotlib (Debian 12: python3-numpy, python3-h5py, python3-matplotlib);
 PyYAML is used for the scene text when present, otherwise a small reader of the YAML subset scenes use.
@@ -1204,16 +1206,31 @@ def plot_run(path, steps, outdir):
 # Convergence study
 # ---------------------------------------------------------------------------------------------------
 
+def study_error_column(rows):
+    """The error column of a study table, the y-axis label and what the errors are against:
+    twist_error_final against the closed form of a scene under moment control, error_final with its
+    quantity and reference (closed form or Richardson limit) otherwise."""
+    if "twist_error_final" in rows[0]:
+        return "twist_error_final", "|relative twist error| at the last step", ""
+    if "error_final" not in rows[0]:
+        return None, None, None
+    quantity = " / ".join(sorted({r.get("quantity", "") for r in rows} - {""})) or "quantity"
+    names = {"closed form": "the closed form", "richardson": "the Richardson limit"}
+    refs = sorted({r.get("reference", "") for r in rows} - {"", "none"})
+    against = " / ".join(names.get(x, x) for x in refs)
+    return "error_final", f"|relative {quantity} error| at the last step", against
+
+
 def plot_study(path, outdir):
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
-    need = ("solver", "wall_time", "twist_error_final")
-    if not rows or any(k not in rows[0] for k in need):
-        note(f"{path}: needs the columns {', '.join(need)}")
+    column, ylabel, against = study_error_column(rows) if rows else (None, None, None)
+    if not rows or column is None or any(k not in rows[0] for k in ("solver", "wall_time")):
+        note(f"{path}: needs the columns solver, wall_time and twist_error_final or error_final")
         return None
     by = {}
     for r in rows:
-        t, e = _num(r["wall_time"]), _num(r["twist_error_final"])
+        t, e = _num(r["wall_time"]), _num(r[column])
         if t is None or e is None or t <= 0 or e == 0 or not math.isfinite(e):
             continue
         by.setdefault(r["solver"], []).append((t, abs(e), r.get("grid_n", ""), r.get("elements", "")))
@@ -1229,11 +1246,12 @@ def plot_study(path, outdir):
             if n:
                 ax.annotate(f"n={n}", (ti, ei), xytext=(3, 3), textcoords="offset points", fontsize=6.5)
     ax.set_xlabel("wall time (s)")
-    ax.set_ylabel("|relative twist error| at the last step")
+    ax.set_ylabel(ylabel)
     ax.grid(True, which="both", color="0.9", lw=0.5)
     ax.legend(fontsize=8, title="solver", title_fontsize=8)
     labels = "grid n; axisym: rings" if "axisym" in by else "grid n"
-    ax.set_title(f"error against wall time (labels: {labels})", fontsize=10)
+    against = f", against {against}" if against else ""
+    ax.set_title(f"error against wall time{against} (labels: {labels})", fontsize=10)
     stem = os.path.splitext(os.path.basename(path))[0]
     outdir = outdir or os.path.dirname(os.path.abspath(path))
     os.makedirs(outdir, exist_ok=True)
