@@ -193,6 +193,7 @@ int any_scene_study(const SceneConfig& base, const StudyOptions& opt, std::ostre
     return exit_bad_input;
   }
   log << "  wrote " << csv_path << "\n";
+  log.flush();  // the plot script writes to the same terminal
   // The plot draws the final error; without any, the script would only say so.
   if (std::any_of(rows.begin(), rows.end(), [](const AnyRow& r) { return r.error_final.has_value(); }))
     plot_table(csv_path, opt, err);

@@ -177,6 +177,7 @@ int closed_form_study(const SceneConfig& base, const StudyOptions& opt, std::ost
     return exit_bad_input;
   }
   log << "  wrote " << csv_path << "\n";
+  log.flush();  // the plot script writes to the same terminal
   plot_table(csv_path, opt, err);
   for (const Row& r : rows)
     if (!r.failure.empty()) {
