@@ -116,7 +116,24 @@ def main():
             "over f p0, at the last step of a monotonic history;\n"
             "- **observed order**: log(e_prev/e)/log(h_prev/h) of the final twist error between "
             "consecutive grids; **Richardson**: the final twist extrapolated from three consecutive grids "
-            "with the order they show, and its error.\n"]
+            "with the order they show, and its error.\n",
+            "\nThe scenes on this page have a closed form under moment control. On any other scene `torslip "
+            "study` measures the response to the control, the twist under moment control or the moment under "
+            "twist control, and its table says what against: the column `reference` is `closed form` for a "
+            "Hertz contact or one circle with Hertz or uniform pressure under twist control (the moment by "
+            "Masing's rule with memory on the twist history, the virgin moment being the inverse of the "
+            "virgin twist), and `richardson` otherwise, the limit of each solver's three finest grids: the "
+            "final value extrapolated with the order p they show (`reference_order`; the grids' ratios need "
+            "not be equal), every step from the two finest with the same p, and the dissipation over the last"
+            " full cycle with the order of its own three values (`dissipation_order`). `reference_value` is "
+            "the reference's final value beside the row's `final_value` (rad or N·m); `error_final` and "
+            "`error_max` are relative to the largest reference value so far, as for the twist error above; "
+            "`dissipation`, `dissipation_reference` (J) and `dissipation_error` are given where the history "
+            "has a full cycle. The three finest grids lie on the fitted L + C h^p, so their errors are the "
+            "extrapolation's estimate of their own and the observed order between them is p; only the coarser"
+            " rows test the convergence. Where the three final values do not converge monotonically with an "
+            "order in [0.1, 8] the column says `none` and the errors are left empty. README.md (\"Error "
+            "against run time\") gives the seed paper's two squares as an example.\n"]
     for key, title, scene, what in studies:
         path = os.path.join(d, f"{key}_study.csv")
         if not os.path.exists(path):
