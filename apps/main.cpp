@@ -5,11 +5,11 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bench.hpp"
+#include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
 #include "torslip/input/scene.hpp"
@@ -29,7 +29,7 @@ struct RunCommand {
 
 struct StudyCommand {
   CLI::App* app = nullptr;
-  std::string config, grids = "8,12,16,24,32,48,64,96", solvers = "cone";
+  std::string config, grids = "8,12,16,24,32,48,64,96", solvers = "cone", repeat = "1";
   torslip::StudyOptions opt;
   bool no_plot = false;
 };
@@ -53,12 +53,14 @@ void add_study(CLI::App& app, StudyCommand& c) {
   CLI::App* study = c.app =
       app.add_subcommand("study", "error against run time: the scene on several grids and solvers");
   torslip::StudyOptions& sopt = c.opt;
-  study->add_option("CONFIG", c.config, "scene file (YAML) with a closed-form reference")->required();
+  study->add_option("CONFIG", c.config, "scene file (YAML)")->required();
   study->add_option("--grids", c.grids, "elements across (axisym: rings across the radius), comma-separated")->capture_default_str();
   study->add_option("--solvers", c.solvers, "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")->capture_default_str();
-  study->add_option("--repeat", sopt.repeat, "runs per row; the median wall time is kept")->capture_default_str();
+  study->add_option("--repeat", c.repeat, "runs per row; the median wall time is kept")->capture_default_str();
   study->add_option("-o,--output", sopt.csv, "CSV table (default outputs/<scene>_study.csv)");
-  study->add_flag("--richardson", sopt.richardson, "add the Richardson-extrapolated final twist error");
+  study->add_flag("--richardson", sopt.richardson,
+                  "closed form: add the Richardson-extrapolated final twist error (a scene without one is "
+                  "always measured against the Richardson limit of its finest grids)");
   study->add_option("--plot-dir", sopt.plot_dir, "folder for the error-against-time plot (default: beside the CSV)");
   study->add_flag("--no-plot", c.no_plot, "write the table only");
 }
@@ -70,34 +72,33 @@ void add_bench(CLI::App& app, BenchCommand& c) {
   c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
 }
 
+struct CyclesCommand {
+  CLI::App* app = nullptr;
+  torslip::CyclesOptions opt;
+};
+
+void add_cycles(CLI::App& app, CyclesCommand& c) {
+  c.app = app.add_subcommand("cycles", "rainflow cycles of a run's history (ASTM E1049) with their energy");
+  c.app->add_option("RUN", c.opt.run_path, "the run's HDF5 file")->required();
+  c.app->add_option("-o,--output", c.opt.csv_path, "CSV table (default: RUN_cycles.csv beside the run's file)");
+}
+
 int run_command(const RunCommand& c) {
   const torslip::SceneConfig scene = torslip::load_scene(c.config);
   return torslip::exit_code(torslip::run_scene(scene, c.opt, std::cout, std::cerr));
 }
 
 int study_command(StudyCommand& c) {
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    for (std::string item; std::getline(ss, item, ',');)
-      if (!item.empty()) out.push_back(item);
-    return out;
-  };
   torslip::StudyOptions& sopt = c.opt;
-  sopt.grids.clear();
-  for (const std::string& g : split(c.grids)) {
-    try {
-      sopt.grids.push_back(std::stoi(g));
-    } catch (const std::exception&) {
-      std::cerr << "torslip study: --grids: '" << g << "' is not an integer\n";
-      return torslip::exit_bad_input;
-    }
-    if (sopt.grids.back() < 2) {
-      std::cerr << "torslip study: --grids: " << g << " is below 2 elements across\n";
-      return torslip::exit_bad_input;
-    }
+  // Every command-line value is checked before the scene is read or anything runs.
+  try {
+    sopt.grids = torslip::parse_study_grids(c.grids);
+    sopt.solvers = torslip::parse_study_solvers(c.solvers);
+    sopt.repeat = torslip::parse_study_repeat(c.repeat);
+  } catch (const torslip::StudyOptionError& e) {
+    std::cerr << "torslip study: " << e.what() << "\n";
+    return torslip::exit_bad_input;
   }
-  sopt.solvers = split(c.solvers);
   if (!c.no_plot) sopt.plot_script = std::string(TORSLIP_SOURCE_DIR) + "/scripts/plot.py";
   const torslip::SceneConfig scene = torslip::load_scene(c.config);
   return torslip::run_study(scene, sopt, std::cout, std::cerr);
@@ -131,7 +132,9 @@ int main(int argc, char** argv) {
   RunCommand run;
   StudyCommand study;
   BenchCommand bench;
+  CyclesCommand cycles;
   add_run(app, run);
+  add_cycles(app, cycles);
   add_study(app, study);
   add_bench(app, bench);
   try {
@@ -146,6 +149,7 @@ int main(int argc, char** argv) {
   run.opt.interrupted = [] { return g_stop != 0; };
   try {
     if (bench.app->parsed()) return bench_command(bench);
+    if (cycles.app->parsed()) return torslip::run_cycles(cycles.opt, std::cout, std::cerr);
     if (study.app->parsed()) return study_command(study);
     return run_command(run);
   } catch (const torslip::InputError& e) {

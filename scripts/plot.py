@@ -26,8 +26,10 @@ W = 4 M* g* - 8 int_0^M* g_v dM. Twists are the relative twist of the pair.
 --steps takes step indices (the /series/step values; negative counts from the end). By default a few
 steps spread over the run including the last, or the first turning points for a cyclic history.
 
---study STUDY.csv (columns solver, grid_n, elements, wall_time, twist_error_final) plots |twist error|
-against wall time, log-log, one line per solver, into <stem>_error_vs_time.png.
+--study STUDY.csv (columns solver, grid_n, elements, wall_time and twist_error_final, or error_final with
+quantity and reference for a table of `torslip study` on a scene without a closed form under moment
+control) plots the error at the last step against wall time, log-log, one line per solver, into
+<stem>_error_vs_time.png.
 
 Needs only numpy, h5py and matplotlib (Debian 12: python3-numpy, python3-h5py, python3-matplotlib).
 """

@@ -1,6 +1,7 @@
 // The periodic FFT lattice under the elements (fft_lattice.hpp): FFTW planning, the kernel on the
 // lattice and the convolution with a real 2×2 symbol.
 #include "fft_lattice.hpp"
+#include "fft_wisdom.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -24,8 +25,8 @@ std::mutex& planner_mutex() {
 // FFTW_MEASURE times several algorithms on the real buffers before it picks one: its applies are
 // faster than FFTW_ESTIMATE's, and it pays back its planning time (seconds on the largest
 // lattices) within hundreds to thousands of applies; FFTW keeps the plan it found for the rest of
-// the process, so a lattice size is measured once per run (docs/PERFORMANCE.md, "Influence
-// operators", has the comparison).
+// the process, and the wisdom cache (fft_wisdom.hpp) keeps it between runs, so a lattice size is
+// measured once per machine (docs/PERFORMANCE.md, "Influence operators", has the comparison).
 constexpr unsigned kPlannerFlags = FFTW_MEASURE;
 
 // Threads for the transforms of an mx × my lattice: every hardware thread from
@@ -43,18 +44,21 @@ int transform_threads(int mx, int my) {
 
 FftWorkspace::FftWorkspace(int mx_, int my_, int sy_) : mx(mx_), my(my_), sy(sy_) {
   const int row = 2 * (mx / 2 + 1), crow = mx / 2 + 1;
-  dist = static_cast<std::size_t>(my) * row;
-  buf = fftw_alloc_real(2 * dist);
+  // Both arrays on a 64-byte boundary, whatever the heap hands out: FFTW's plans depend on the
+  // alignment of the arrays they are made for, and apply runs them on either array.
+  dist = (static_cast<std::size_t>(my) * row + 7) / 8 * 8;
+  buf = static_cast<double*>(std::aligned_alloc(64, 2 * dist * sizeof(double)));
   if (!buf) throw std::bad_alloc();
   auto* spec = reinterpret_cast<fftw_complex*>(buf);
   const int n[1] = {mx}, m[1] = {my};
   std::lock_guard lock(planner_mutex());
   static const bool threads_ready = fftw_init_threads() != 0;
+  const WisdomSession wisdom;  // after the threads' planners exist: their wisdom imports only then
   threads = threads_ready ? transform_threads(mx, my) : 1;
   fftw_plan_with_nthreads(threads);
   // Planning may overwrite the buffer (FFTW_MEASURE): it holds nothing yet. Each plan does one
   // component; apply runs it on the second component's array with fftw_execute_dft*, which
-  // keeps the alignment (dist is even).
+  // keeps the alignment (dist is a multiple of 8 doubles).
   rows_forward = fftw_plan_many_dft_r2c(1, n, sy, buf, nullptr, 1, row, spec, nullptr, 1, crow, kPlannerFlags);
   rows_inverse = fftw_plan_many_dft_c2r(1, n, sy, spec, nullptr, 1, crow, buf, nullptr, 1, row, kPlannerFlags);
   cols_forward = fftw_plan_many_dft(1, m, crow, spec, nullptr, crow, 1, spec, nullptr, crow, 1, FFTW_FORWARD,
@@ -76,7 +80,7 @@ FftWorkspace::~FftWorkspace() {
 void FftWorkspace::release() {
   for (fftw_plan* p : {&rows_forward, &rows_all, &cols_forward, &cols_inverse, &rows_inverse})
     if (*p) fftw_destroy_plan(*p), *p = nullptr;
-  fftw_free(buf);
+  std::free(buf);
   buf = nullptr;
 }
 
