@@ -38,7 +38,7 @@ def main():
     t.append(
         "The paper's \"Lubkin\" value 1.1119e-3 rad lies within 0.64 % of the first-order small-slip "
         "series γ_Mindlin(1 + 3x/4), x = M/(fPa), not of Lubkin's exact solution 1.26712e-3 rad (one body; "
-        "../shared/REFERENCES.md); its own numerical value is 16 % below the exact one. On the same "
+        "docs/REFERENCE_DERIVATIONS.md); its own numerical value is 16 % below the exact one. On the same "
         "grid of 88 elements, paper-lp, paper-nlp and cone agree with each other to the solver "
         "tolerance and lie 3 % below the exact twist: that 3 % is the discretisation error of a grid "
         "10 elements across (it falls to 0.2 % at 48 across, see the Lubkin ramp above). paper-lp "
