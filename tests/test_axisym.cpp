@@ -643,7 +643,6 @@ TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
   const std::string h5 = (d / "r.h5").string();
   EXPECT_EQ(attribute(h5, "solver"), "axisym");
   EXPECT_EQ(attribute(h5, "operator"), "none (rings)");
-  EXPECT_EQ(attribute(h5, "rings"), "100");
   EXPECT_NE(attribute(h5, "geometry").find("axisymmetric rings"), std::string::npos);
   EXPECT_NE(attribute((d / "g.h5").string(), "geometry").find("square elements"), std::string::npos);
   for (const char* p : {"/series/M", "/series/twist", "/series/xc", "/series/stick_fraction_0", "/grid/x", "/grid/area",
@@ -653,7 +652,7 @@ TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
   EXPECT_FALSE(exists(h5, "/grid/ix"));
 }
 
-// Bad input: axisym on a scene that cannot be axisymmetric, or with fields, or with an operator;
+// Bad input: axisym on a scene that cannot be axisymmetric, or with an operator;
 // rings on the 2D path. Exit 1 before anything is written, naming file:line:column and the key.
 TEST(AxisymCli, BadInputNamesTheKey) {
   const fs::path d = temp_dir("bad");
@@ -667,8 +666,6 @@ TEST(AxisymCli, BadInputNamesTheKey) {
     std::string text, where, key, says;
   } cases[] = {
       {"two_rectangles", squares + "solver: {method: axisym}\n", ":12:18:", "solver.method", "the contact has 2 regions"},
-      {"fields", replace_all(sph, "method: auto", "method: axisym") + "output: {fields: [traction]}\n", ":13:18:",
-       "output.fields", "need the 2D grid"},
       {"operator", replace_all(sph, "method: auto", "method: axisym, operator: dense"), ":12:36:", "solver.operator",
        "no influence operator"},
       {"rings_on_the_grid", replace_all(sph, "method: auto", "method: cone, rings: 50"), ":12:31:", "solver.rings",

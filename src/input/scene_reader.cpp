@@ -807,7 +807,7 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
 }
 
 void read_output(const Reader& r, const Node& n, OutputConfig& output) {
-  const Map m(r, n, "output", {"file", "csv", "fields"});
+  const Map m(r, n, "output", {"file", "csv", "fields", "compression"});
   for (const char* key : {"file", "csv"}) {
     if (!m.has(key)) continue;
     const Node v = *m.get(key);
@@ -828,6 +828,16 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
       else
         output.state = true;
     }
+  }
+  if (m.has("compression")) {  // true: the default level; false (or 0): none; else a deflate level
+    const Node c = *m.get("compression");
+    const std::string key = m.path("compression"), s = c.IsScalar() ? c.Scalar() : "";
+    if (s == "true" || s == "false")
+      output.compression = s == "true" ? default_compression : 0;
+    else if (c.IsScalar() && parse_number(s))
+      output.compression = r.integer(c, key, 0, 9);
+    else
+      r.fail(c, key, "expected true, false or a deflate level 0 to 9, got " + describe(c));
   }
 }
 
@@ -911,10 +921,6 @@ Method resolved_method(const SceneConfig& scene) {
                        "axisym solves one circle with an axisymmetric pressure in rings (contact.hertz, or a "
                        "single circle region with uniform or Hertz pressure), but " + contact +
                            "; use method: cone (or auto) for this contact");
-    if (fields)
-      throw InputError(scene.output.fields_mark, "output.fields",
-                       "method axisym records no per-element field: the traction and state maps need the 2D "
-                       "grid; use fields: [] with axisym, or method: cone (or auto) for the maps");
     if (s.operator_kind != OperatorChoice::automatic)
       throw InputError(s.operator_mark, "solver.operator",
                        "method axisym has no influence operator to choose (the rings have their own "

@@ -73,10 +73,9 @@ void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t m
   if (!units.empty()) write_string_attribute(ds.get(), "units", units, path);
 }
 
-Series create_extendible(hid_t group, const std::string& group_path, const std::string& name,
-                         hid_t file_type, hid_t mem_type, std::vector<hsize_t> inner,
-                         hsize_t chunk_steps, const void* fill, const std::string& units,
-                         const std::string& path) {
+Series create_extendible(hid_t group, const std::string& group_path, const std::string& name, hid_t file_type,
+                         hid_t mem_type, std::vector<hsize_t> inner, hsize_t chunk_steps, const void* fill,
+                         const std::string& units, const std::string& path, int deflate_level) {
   const std::string full = group_path + "/" + name;
   const std::string what = "dataset " + full;
   const int rank = static_cast<int>(inner.size()) + 1;
@@ -91,6 +90,12 @@ Series create_extendible(hid_t group, const std::string& group_path, const std::
   Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, what);
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), path, what);
   if (fill) check(H5Pset_fill_value(dcpl.get(), mem_type, fill), path, what);
+  if (deflate_level > 0) {
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0)
+      throw std::runtime_error("cannot write " + path + ": " + what +
+                               ": this HDF5 library has no deflate filter (set output.compression: false)");
+    check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level)), path, what);
+  }
   Series s;
   s.ds = check(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
                           H5P_DEFAULT),

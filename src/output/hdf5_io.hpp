@@ -57,10 +57,14 @@ void check(herr_t rc, const std::string& path, const std::string& what);
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value,
                             const std::string& path);
 
+// A scalar numeric attribute (replaced where it exists, whatever its type was).
 template <typename T>
 void write_scalar_attribute(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
                             T value, const std::string& path) {
   const std::string what = "attribute '" + name + "'";
+  const htri_t exists = H5Aexists(obj, name.c_str());
+  if (exists < 0) fail(path, what);
+  if (exists > 0) check(H5Adelete(obj, name.c_str()), path, what);
   Handle space = check(H5Screate(H5S_SCALAR), H5Sclose, path, what);
   Handle attr = check(
       H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
@@ -80,11 +84,10 @@ struct Series {
 };
 
 // Creates it empty: steps × inner, chunk_steps steps per chunk, `fill` (or none) for entries
-// never written.
-Series create_extendible(hid_t group, const std::string& group_path, const std::string& name,
-                         hid_t file_type, hid_t mem_type, std::vector<hsize_t> inner,
-                         hsize_t chunk_steps, const void* fill, const std::string& units,
-                         const std::string& path);
+// never written; deflate_level 1-9 compresses each chunk (0: stored as is).
+Series create_extendible(hid_t group, const std::string& group_path, const std::string& name, hid_t file_type,
+                         hid_t mem_type, std::vector<hsize_t> inner, hsize_t chunk_steps, const void* fill,
+                         const std::string& units, const std::string& path, int deflate_level = 0);
 
 // Grows the dataset to `steps` rows and writes `data` as row steps-1.
 void append_row(const Series& s, hsize_t steps, const void* data, const std::string& path);

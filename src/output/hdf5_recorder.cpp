@@ -60,6 +60,9 @@ void check_grid(const std::string& path, const ContactGrid& grid, FieldsRequest 
   sized(grid.region.size(), "region");
   if ((fields.traction || fields.state) && grid.size() == 0)
     throw std::runtime_error("cannot write " + path + ": fields requested for an empty grid");
+  if (fields.compression < 0 || fields.compression > 9)
+    throw std::runtime_error("cannot write " + path + ": deflate level " +
+                             std::to_string(fields.compression) + " is not between 0 and 9");
 }
 
 // Creates (truncates) the file, and its folder where it is missing.
@@ -163,11 +166,11 @@ void Hdf5Recorder::Impl::create_fields() {
       check(H5Gcreate2(file.get(), "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
             path, "group /fields");
   if (fields.traction)
-    traction = create_extendible(fields_group.get(), "/fields", "traction", H5T_IEEE_F64LE,
-                                 H5T_NATIVE_DOUBLE, {n, 2}, 1, &nan, "Pa", path);
+    traction = create_extendible(fields_group.get(), "/fields", "traction", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                 {n, 2}, 1, &nan, "Pa", path, fields.compression);
   if (fields.state) {
-    state = create_extendible(fields_group.get(), "/fields", "state", H5T_STD_I8LE,
-                              H5T_NATIVE_INT8, {n}, 1, nullptr, "", path);
+    state = create_extendible(fields_group.get(), "/fields", "state", H5T_STD_I8LE, H5T_NATIVE_INT8, {n}, 1,
+                              nullptr, "", path, fields.compression);
     write_string_attribute(state.ds.get(), "meaning", "0 stick, 1 slip", path);
     state_buffer.resize(n);
   }
@@ -242,6 +245,22 @@ void Hdf5Recorder::set_attribute(const std::string& name, const std::string& val
   if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
   const DeferStopSignals defer;
   write_string_attribute(m.file.get(), name, value, m.path);
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
+}
+
+void Hdf5Recorder::set_number_attribute(const std::string& name, double value) {
+  Impl& m = *impl_;
+  if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
+  const DeferStopSignals defer;
+  write_scalar_attribute(m.file.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value, m.path);
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
+}
+
+void Hdf5Recorder::set_integer_attribute(const std::string& name, std::int64_t value) {
+  Impl& m = *impl_;
+  if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
+  const DeferStopSignals defer;
+  write_scalar_attribute(m.file.get(), name, H5T_STD_I64LE, H5T_NATIVE_INT64, value, m.path);
   check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
 }
 

@@ -117,11 +117,17 @@ struct SolverConfig {
   Mark method_mark, operator_mark, rings_mark;  // where those keys' values are (line 0 when left out)
 };
 
+// Deflate level of the /fields datasets when output.compression is left out or true: the fields of
+// configs/deresiewicz.yaml take 1.23 MB instead of 2.05, for 0.17 ms an append instead of 0.07
+// (levels 1 and 9 differ from it by under 1 % in size; docs/OUTPUT.md, "Compression").
+inline constexpr int default_compression = 4;
+
 struct OutputConfig {
   std::string file;  // HDF5, may be empty (no HDF5 output)
   std::string csv;   // may be empty (no CSV output)
   bool traction = false;  // /fields/traction
   bool state = false;     // /fields/state
+  int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };
 
@@ -145,9 +151,9 @@ std::string axisymmetric_contact_obstacle(const SceneConfig& scene);
 // The step solver the scene runs with: `auto` becomes `axisym` when the contact can be solved in
 // rings, no per-element field is asked for (output.fields: traction and state maps need the 2D
 // grid) and solver.operator is left at auto (an explicit operator asks for the 2D grid), and `cone`
-// otherwise. Throws InputError for a choice that cannot hold: `axisym` on a scene that is not
-// axisymmetric (key solver.method), with fields (output.fields) or an explicit operator
-// (solver.operator); `solver.rings` on a scene that runs on the 2D grid (solver.rings).
+// otherwise (an explicit `axisym` records the fields per ring). Throws InputError for a choice that
+// cannot hold: `axisym` on a scene that is not axisymmetric (key solver.method) or with an explicit
+// operator (solver.operator); `solver.rings` on a scene that runs on the 2D grid (solver.rings).
 Method resolved_method(const SceneConfig& scene);
 
 // Reads and validates a scene file. Throws InputError naming file:line:column and the key.

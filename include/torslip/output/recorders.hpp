@@ -2,6 +2,7 @@
 // half-way leaves readable files holding every finished step.
 #pragma once
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -20,10 +21,12 @@ struct Column {
 struct FieldsRequest {
   bool traction = false;  // /fields/traction: steps × elements × 2, Pa
   bool state = false;     // /fields/state: steps × elements, 0 stick 1 slip
+  int compression = 0;    // deflate level 1-9 of the /fields datasets; 0 stores them as they are
 };
 
 // HDF5: /series/<column> (extendible 1-D), /grid/{x,y,area,pressure,friction,region},
-// /fields/*, string attributes on "/". Each append extends the datasets and flushes the file.
+// /fields/* (deflate-compressed where FieldsRequest::compression asks), text and number
+// attributes on "/". Each append extends the datasets and flushes the file.
 class Hdf5Recorder {
  public:
   Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
@@ -37,7 +40,10 @@ class Hdf5Recorder {
   // state: N values 0/1. Either may be null when not requested.
   void append(const std::vector<double>& row, const Eigen::VectorXd* traction,
               const Eigen::VectorXi* state);
+  // An attribute on "/", replaced where it exists: text, float64 or int64.
   void set_attribute(const std::string& name, const std::string& value);
+  void set_number_attribute(const std::string& name, double value);
+  void set_integer_attribute(const std::string& name, std::int64_t value);
   void close();
 
  private:
