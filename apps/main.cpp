@@ -2,7 +2,12 @@
 #include <CLI/CLI.hpp>
 #include <malloc.h>
 
+#include <unistd.h>
+
+#include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -70,9 +75,24 @@ void add_bench(CLI::App& app, BenchCommand& c) {
   c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
 }
 
-int run_command(const RunCommand& c) {
+// The progress line on stderr: in place on a terminal, else a line every few seconds
+// (TORSLIP_PROGRESS_INTERVAL seconds where it is set and not empty); none with --quiet.
+int run_command(RunCommand& c) {
+  torslip::RunOptions& opt = c.opt;
+  const char* env = std::getenv("TORSLIP_PROGRESS_INTERVAL");
+  if (env && *env) {  // set and not empty
+    char* end = nullptr;
+    const double s = std::strtod(env, &end);
+    if (end == env || *end != '\0' || !std::isfinite(s) || s < 0.0) {
+      std::cerr << "torslip: TORSLIP_PROGRESS_INTERVAL: expected seconds >= 0, got '" << env << "'\n";
+      return torslip::exit_bad_input;
+    }
+    opt.progress_interval = s;
+  }
+  opt.progress = opt.quiet ? nullptr : &std::cerr;
+  opt.terminal = isatty(STDERR_FILENO) == 1;
   const torslip::SceneConfig scene = torslip::load_scene(c.config);
-  return torslip::exit_code(torslip::run_scene(scene, c.opt, std::cout, std::cerr));
+  return torslip::exit_code(torslip::run_scene(scene, opt, std::cout, std::cerr));
 }
 
 int study_command(StudyCommand& c) {
@@ -125,6 +145,8 @@ int main(int argc, char** argv) {
   // in the process (what it saves: docs/PERFORMANCE.md, "The cone solver's cost per load step").
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // std::cout writes through stdout: line-buffered, a redirected log can be followed as it grows.
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   CLI::App app{"torslip: frictional contact of two elastic bodies under a twisting moment"};
   app.set_version_flag("--version", std::string("torslip ") + TORSLIP_VERSION);
   app.require_subcommand(1);

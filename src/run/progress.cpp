@@ -2,40 +2,61 @@
 
 #include <iomanip>
 #include <sstream>
+#include <string>
 
 namespace torslip {
 namespace {
 
-std::string seconds(double s) {
+// 4.2 s, 42 s, 7 min 12 s, 2 h 05 min: the precision a waiting user reads.
+std::string duration(double s) {
   std::ostringstream o;
-  o << std::fixed << std::setprecision(s < 10 ? 1 : 0) << s << " s";
+  if (s < 10.0) {
+    o << std::fixed << std::setprecision(1) << s << " s";
+  } else if (s < 60.0) {
+    o << static_cast<int>(s + 0.5) << " s";
+  } else if (s < 3600.0) {
+    const int t = static_cast<int>(s + 0.5);
+    o << t / 60 << " min " << t % 60 << " s";
+  } else {
+    const int t = static_cast<int>(s / 60.0 + 0.5);
+    o << t / 60 << " h " << std::setw(2) << std::setfill('0') << t % 60 << " min";
+  }
   return o.str();
 }
 
 }  // namespace
 
-ProgressLine::ProgressLine(std::ostream& out, bool terminal, std::size_t total_steps, double interval)
-    : out_(out), terminal_(terminal), total_(total_steps), interval_(interval) {}
+ProgressLine::ProgressLine(std::ostream& out, bool terminal, std::size_t total_steps, std::size_t segments,
+                           double interval)
+    : out_(out), terminal_(terminal), total_(total_steps), segments_(segments), interval_(interval) {}
 
 void ProgressLine::update(std::size_t done, int segment, double elapsed) {
-  const double due = terminal_ ? 0.1 : interval_;
-  if (last_ >= 0.0 && elapsed - last_ < due && done < total_) return;
-  if (!terminal_ && last_ < 0.0 && elapsed < interval_ && done < total_) return;  // short runs stay quiet
+  const bool last = done >= total_;
+  if (terminal_) {
+    // Ten redraws a second at most; the last step is drawn too (clear() removes it).
+    if (last_ >= 0.0 && elapsed - last_ < 0.1 && !last) return;
+  } else {
+    if (last_ < 0.0 && elapsed < interval_) return;  // a run shorter than the interval stays quiet
+    if (last_ >= 0.0 && elapsed - last_ < interval_ && !last) return;
+  }
   last_ = elapsed;
   std::ostringstream line;
-  line << "step " << done << " of " << total_ << " (segment " << segment << "), " << seconds(elapsed)
-       << " elapsed";
-  if (done > 0 && done < total_)
-    line << ", about " << seconds(elapsed / static_cast<double>(done) * static_cast<double>(total_ - done))
+  // A count of steps, and the segment's index as the series' column `segment` holds it.
+  line << done << " of " << total_ << " steps done, segment " << segment;
+  if (segments_ > 1) line << " (of 0-" << segments_ - 1 << ")";
+  line << ", " << duration(elapsed) << " elapsed";
+  if (done > 0 && !last)
+    line << ", about " << duration(elapsed / static_cast<double>(done) * static_cast<double>(total_ - done))
          << " left";
-  if (terminal_)
+  if (terminal_) {
     out_ << '\r' << line.str() << "\x1b[K" << std::flush;
-  else
+    shown_ = true;
+  } else {
     out_ << line.str() << std::endl;
-  shown_ = true;
+  }
 }
 
-void ProgressLine::finish() {
+void ProgressLine::clear() {
   if (terminal_ && shown_) out_ << "\r\x1b[K" << std::flush;
   shown_ = false;
 }

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "run_report.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -33,8 +34,9 @@ std::string output_path(const std::string& option, const std::string& from_scene
   return (std::filesystem::path("outputs") / p.stem()).string() + ext;
 }
 
-// The series of both files, one value per step (docs/OUTPUT.md).
-std::vector<Column> series_columns(int n_regions) {
+// The series of both files, one value per step (docs/OUTPUT.md); gross_slip under twist control
+// only, last so that the other columns keep their places.
+std::vector<Column> series_columns(int n_regions, Control control) {
   std::vector<Column> columns = {
       {"step", true, "1"},         {"segment", true, "1"},   {"M", false, "N*m"},
       {"twist", false, "rad"},     {"dx", false, "m"},       {"dy", false, "m"},
@@ -47,6 +49,7 @@ std::vector<Column> series_columns(int n_regions) {
   columns.push_back({"substeps", true, "1"});
   columns.push_back({"residual", false, "1"});
   columns.push_back({"wall_time", false, "s"});
+  if (control == Control::twist) columns.push_back({"gross_slip", true, "1"});
   return columns;
 }
 
@@ -68,11 +71,11 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
   return left_out;
 }
 
-// The HDF5 file's attributes on "/": the scene, the program and how this run solved it.
+// The HDF5 file's text attributes on "/": the scene, the program and how this run solved it
+// (the numbers are written by write_number_attributes). The status stays `running` until the
+// run ends, so a file whose writer was killed says so.
 Attributes run_attributes(const SceneConfig& scene, const Simulation& sim, const std::vector<std::string>& left_out) {
   const bool axisym = sim.method() == Method::axisym;
-  std::ostringstream mm;
-  mm << std::setprecision(17) << sim.max_moment();
   Attributes attrs = {
       {"config", scene.text},
       {"version", TORSLIP_VERSION},
@@ -84,17 +87,23 @@ Attributes run_attributes(const SceneConfig& scene, const Simulation& sim, const
       {"units", "SI: m, N, Pa, rad, N*m, J, s"},
       {"title", scene.title},
       {"control", scene.history.control == Control::moment ? "moment" : "twist"},
-      {"max_moment", mm.str()},
       {"geometry", axisym ? "axisymmetric rings: element i is ring i, /grid/r_inner <= r <= /grid/r_outer about "
                             "the circle's centre (/grid attributes x0, y0); /grid/x - x0 is its moment radius "
                             "(2/3)(r_outer^3 - r_inner^3)/(r_outer^2 - r_inner^2), /grid/y = y0, and its force is "
                             "circumferential (the y component)"
                           : "square elements of side h on one lattice: /grid/x, /grid/y are their centres"}};
-  if (axisym) attrs.push_back({"rings", std::to_string(sim.grid().size())});
   std::string left_out_text;
   for (const std::string& l : left_out) left_out_text += (left_out_text.empty() ? "" : "; ") + l;
   attrs.push_back({"left_out", left_out_text.empty() ? "nothing" : left_out_text});
+  attrs.push_back({"status", "running"});
+  attrs.push_back({"message", ""});
   return attrs;
+}
+
+// The attributes on "/" that are numbers, as numbers: max_moment (float64, N*m), rings (int64).
+void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim) {
+  hdf5.set_number_attribute("max_moment", sim.max_moment());
+  if (sim.method() == Method::axisym) hdf5.set_integer_attribute("rings", sim.grid().size());
 }
 
 // Opens one output file; a path from the scene that cannot be written is bad input at its key.
@@ -136,29 +145,42 @@ void rotation_centre(const RigidMotion& m, double max_twist, double& xc, double&
   }
 }
 
-// Turns each finished step into one row of the series (and the fields asked for) and appends it
-// to both files.
+// Turns each finished step into one row of the series (and the fields asked for), appends it to
+// both files and tells the report.
 class StepRecorder {
  public:
-  StepRecorder(const SceneConfig& scene, const ContactGrid& grid, Hdf5Recorder& hdf5, CsvRecorder& csv)
-      : scene_(scene), grid_(grid), hdf5_(hdf5), csv_(csv), n_regions_(static_cast<int>(grid.region_area.size())),
-        total_area_(grid.area.sum()), traction_(2 * grid.size()) {}
+  StepRecorder(const SceneConfig& scene, const ContactGrid& grid, bool rings, Hdf5Recorder& hdf5,
+               CsvRecorder& csv, RunReport& report)
+      : scene_(scene),
+        grid_(grid),
+        hdf5_(hdf5),
+        csv_(csv),
+        report_(report),
+        n_regions_(static_cast<int>(grid.region_area.size())),
+        total_area_(grid.area.sum()),
+        traction_(2 * grid.size()),
+        // A square element's force is spread over its whole square; a ring's all round its annulus.
+        traction_area_(rings ? grid.area : Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)) {}
 
   void operator()(const StepData& d) {
-    const std::vector<double> row = series_row(d);
     const ContactState& state = *d.state;
+    const bool gross_slip = every_element_slips(state);
+    std::vector<double> row = series_row(d);
+    if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
-      // The mean traction over the element's square (the force is spread over it).
       for (int k = 0; k < grid_.size(); ++k)
-        traction_.segment<2>(2 * k) = state.F.segment<2>(2 * k) / (grid_.h * grid_.h);
+        traction_.segment<2>(2 * k) = state.F.segment<2>(2 * k) / traction_area_[k];
       tr = &traction_;
     }
     hdf5_.append(row, tr, scene_.output.state ? &state.slip : nullptr);
     csv_.append(row);
+    ++steps_;
+    report_.step(d, gross_slip);
   }
 
   double dissipation() const { return dissipation_; }  // cumulative, J, at the last step recorded
+  std::size_t steps() const { return steps_; }         // steps recorded
 
  private:
   // One value per column of series_columns, in order.
@@ -188,11 +210,23 @@ class StepRecorder {
   const ContactGrid& grid_;
   Hdf5Recorder& hdf5_;
   CsvRecorder& csv_;
+  RunReport& report_;
   const int n_regions_;
   const double total_area_;
   Eigen::VectorXd traction_;
+  const Eigen::VectorXd traction_area_;  // m², what each element's force is divided by
   double max_twist_ = 0.0, dissipation_ = 0.0;
+  std::size_t steps_ = 0;
 };
+
+// How the run ended, into the HDF5 file's attributes; then both files are closed.
+void close_files(Hdf5Recorder& hdf5, CsvRecorder& csv, const std::string& status,
+                 const std::string& message) {
+  hdf5.set_attribute("status", status);
+  hdf5.set_attribute("message", message);
+  hdf5.close();
+  csv.close();
+}
 
 // The final twist and stick radius against the closed-form reference: the same one `torslip
 // study` measures against (apps/study.cpp); Lubkin for a monotonic history, Masing's rule after
@@ -247,26 +281,48 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const std::vector<Column> columns = series_columns(static_cast<int>(grid.region_area.size()));
+  const std::vector<Column> columns =
+      series_columns(static_cast<int>(grid.region_area.size()), scene.history.control);
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
+  const FieldsRequest fields{scene.output.traction, scene.output.state, scene.output.compression};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
-      [&] { return std::make_unique<Hdf5Recorder>(h5, columns, grid, FieldsRequest{scene.output.traction, scene.output.state}, attrs); },
+      [&] {
+        auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
+        write_number_attributes(*rec, sim);
+        return rec;
+      },
       opt.hdf5_path.empty() && !scene.output.file.empty(), scene.output.file_mark, "output.file");
   std::unique_ptr<CsvRecorder> csv_rec = open_output([&] { return std::make_unique<CsvRecorder>(csv, columns); },
                                                      opt.csv_path.empty() && !scene.output.csv.empty(),
                                                      scene.output.csv_mark, "output.csv");
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
-  StepRecorder record(scene, grid, *hdf5, *csv_rec);
-  std::string stop_message;
-  const RunStatus status = sim.run(std::ref(record), opt.interrupted, stop_message);
-  hdf5->close();
-  csv_rec->close();
+  RunReport report(scene, opt, log, sim.targets().size());
+  StepRecorder record(scene, grid, sim.method() == Method::axisym, *hdf5, *csv_rec, report);
+  std::string message;
+  RunStatus status = RunStatus::done;
+  try {
+    status = sim.run(std::ref(record), opt.interrupted, message);
+  } catch (const std::exception& e) {
+    // Say in the file how the run ended, where the file can still be written.
+    report.finish();
+    try {
+      close_files(*hdf5, *csv_rec, dynamic_cast<const SolverError*>(&e) ? "solver_failed" : "error",
+                  e.what());
+    } catch (...) {
+    }
+    throw;
+  }
+  report.finish();
+  if (status != RunStatus::done)
+    message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.targets().size()) +
+               " steps in " + h5 + " and " + csv;
+  close_files(*hdf5, *csv_rec, status_name(status), message);
   if (status != RunStatus::done) {
-    err << "torslip: " << stop_message << "\n";
+    err << "torslip: " << message << "\n";
     return status;
   }
   if (opt.quiet) return RunStatus::done;

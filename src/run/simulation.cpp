@@ -185,7 +185,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
   double value = 0.0, dissipation = 0.0;
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     if (interrupted && interrupted()) {
-      message = "interrupted before step " + std::to_string(i) + "; the files hold every finished step";
+      message = "interrupted before step " + std::to_string(i);
       return RunStatus::interrupted;
     }
     const Target& tg = targets_[i];
@@ -193,9 +193,8 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       std::ostringstream m;
       m << std::setprecision(6) << "gross slip at step " << i << ": the target moment " << tg.value
         << " N*m is beyond the largest moment the contact can carry, " << max_moment_
-        << " N*m (centre of gross slip (" << gross_slip_centre_.x() << ", "
-        << gross_slip_centre_.y() << ") m); the moment reached is " << state_.M
-        << " N*m; the files hold every finished step";
+        << " N*m (centre of gross slip (" << gross_slip_centre_.x() << ", " << gross_slip_centre_.y()
+        << ") m); the moment reached is " << state_.M << " N*m";
       message = m.str();
       return RunStatus::gross_slip;
     }
@@ -208,7 +207,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       std::ostringstream m;
       m << "solver failed at step " << i << " (segment " << tg.segment << ", target " << tg.value
         << (control == Control::moment ? " N*m" : " rad") << "), after splitting it "
-        << scene_.solver.max_bisections << " times: " << out.why << "; the files hold every finished step";
+        << scene_.solver.max_bisections << " times: " << out.why;
       message = m.str();
       return RunStatus::solver_failed;
     }

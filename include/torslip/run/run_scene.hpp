@@ -6,6 +6,7 @@
 #include <string>
 
 #include "torslip/input/scene.hpp"
+#include "torslip/run/progress.hpp"
 #include "torslip/run/simulation.hpp"
 
 namespace torslip {
@@ -16,11 +17,18 @@ struct RunOptions {
   bool quiet = false;     // no progress and no summary (errors are still printed)
   // Polled between steps: returning true stops the run cleanly (SIGINT/SIGTERM).
   std::function<bool()> interrupted;
+  // The progress line (ProgressLine), nullptr for none: rewritten in place where `terminal`, else
+  // a new line every progress_interval seconds (none for a run that ends within the first).
+  std::ostream* progress = nullptr;
+  bool terminal = false;
+  double progress_interval = default_progress_interval;  // s
 };
 
-// Runs a scene end to end into its files. Progress and the summary go to `log`, errors to `err`;
-// a run that stops early says why on `err`. Set-up failures throw (InputError, SolverError), as
-// do output files that cannot be written.
+// Runs a scene end to end into its files. The header, the summary and the log lines of the run
+// (gross slip entered and left, under twist control) go to `log`, errors to `err`; a run that stops
+// early says why on `err`, naming the files that hold its finished steps. The HDF5 file's
+// attributes `status` and `message` say how the run ended (docs/OUTPUT.md). Set-up failures throw
+// (InputError, SolverError), as do output files that cannot be written.
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& options, std::ostream& log, std::ostream& err);
 
 }  // namespace torslip

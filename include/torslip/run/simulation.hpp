@@ -25,6 +25,21 @@ enum class RunStatus {
   interrupted     // interrupted() said stop, between two steps
 };
 
+// The word for it in the HDF5 file's `status` attribute (docs/OUTPUT.md): the enumerator's name.
+inline const char* status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::done:
+      return "done";
+    case RunStatus::gross_slip:
+      return "gross_slip";
+    case RunStatus::solver_failed:
+      return "solver_failed";
+    case RunStatus::interrupted:
+      return "interrupted";
+  }
+  return "solver_failed";  // not reached: every status is listed above
+}
+
 // One finished step, as handed to the recorders.
 struct StepData {
   std::size_t index = 0;
@@ -66,7 +81,8 @@ class Simulation {
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
-  // and, when it is not RunStatus::done, a message saying where and why.
+  // and, when it is not RunStatus::done, a message saying where and why (the caller adds what it
+  // kept of the finished steps).
   RunStatus run(const std::function<void(const StepData&)>& on_step, const std::function<bool()>& interrupted,
                 std::string& message);
   const ContactState& state() const { return state_; }
