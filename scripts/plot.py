@@ -581,6 +581,8 @@ class Run:
         self.control = (_attr(attrs, "control") or "").strip().lower() or self._control_from_config()
         self.solver = _attr(attrs, "solver", "")
         self.max_moment = _num(_attr(attrs, "max_moment"))
+        self.status = _attr(attrs, "status", "") or ""    # how the run ended; "" in older files
+        self.rings = "r_inner" in self.grid                # the ring path: no 2D map to draw
         self.scene = parse_scene(self.config) if self.config else None
         title = _attr(attrs, "title") or (self.scene.get("title") if isinstance(self.scene, dict) else None)
         self.title = str(title) if title else self.stem
@@ -788,6 +790,9 @@ def plot_moment_twist(run, outdir):
     sc = ax.scatter(tw[1:], M[1:], c=run.steps, cmap="viridis", s=12, zorder=2, label="torslip")
     cb = fig.colorbar(sc, ax=ax)
     cb.set_label("step")
+    stopped = run.status not in ("", "done")
+    if stopped:  # where the run stopped early, and why (the file's status attribute)
+        ax.plot(tw[-1:], M[-1:], "X", color="tab:red", ms=10, zorder=3, label=f"stopped: {run.status}")
     text = []
     if run.reference is not None:
         ctrl = run.control_values()
@@ -823,7 +828,7 @@ def plot_moment_twist(run, outdir):
     ax.legend(loc="lower right" if np.min(M) >= 0 else "best", fontsize=8)
     if text:
         ax.set_title("; ".join(text), fontsize=8)
-    suptitle(fig, run, f"moment against twist ({run.control} control)")
+    suptitle(fig, run, f"moment against twist ({run.control} control)" + (f", stopped: {run.status}" if stopped else ""))
     return save(fig, run, "moment_twist", outdir)
 
 
@@ -1193,10 +1198,13 @@ def plot_run(path, steps, outdir):
             rows = run.default_rows()
     else:
         rows = run.default_rows()
-    written = [plot_moment_twist(run, outdir), plot_centre(run, outdir), plot_stickslip(run, rows, outdir),
-               plot_slip_order(run, outdir), plot_traction(run, rows, outdir),
-               plot_traction_direction(run, rows, outdir), plot_traction_radius(run, outdir),
-               plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]
+    written = [plot_moment_twist(run, outdir), plot_centre(run, outdir)]
+    if not run.rings:
+        written += [plot_stickslip(run, rows, outdir), plot_slip_order(run, outdir), plot_traction(run, rows, outdir),
+                    plot_traction_direction(run, rows, outdir)]
+    elif run.fields:
+        note(f"{run.stem}: rings, no stick/slip or traction maps (traction_radius draws the rings' fields)")
+    written += [plot_traction_radius(run, outdir), plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]
     return [w for w in written if w]
 
 
