@@ -71,10 +71,13 @@ def plot_run(path, steps, outdir):
     outdir = outdir or os.path.dirname(os.path.abspath(path))
     os.makedirs(outdir, exist_ok=True)
     rows = chosen_rows(run, steps)
-    written = [plot_moment_twist(run, outdir), plot_centre(run, outdir), plot_stickslip(run, rows, outdir),
-               plot_slip_order(run, outdir), plot_traction(run, rows, outdir),
-               plot_traction_direction(run, rows, outdir), plot_traction_radius(run, outdir),
-               plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]
+    written = [plot_moment_twist(run, outdir), plot_centre(run, outdir)]
+    if not run.rings:
+        written += [plot_stickslip(run, rows, outdir), plot_slip_order(run, outdir), plot_traction(run, rows, outdir),
+                    plot_traction_direction(run, rows, outdir)]
+    elif run.fields:
+        note(f"{run.stem}: rings, no stick/slip or traction maps (traction_radius draws the rings' fields)")
+    written += [plot_traction_radius(run, outdir), plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]
     return [w for w in written if w]
 
 

@@ -82,6 +82,8 @@ class Run:
         self.control = (_attr(attrs, "control") or "").strip().lower() or "moment"
         self.solver = _attr(attrs, "solver", "")
         self.max_moment = number(_attr(attrs, "max_moment"))
+        self.status = _attr(attrs, "status", "") or ""    # how the run ended; "" in older files
+        self.rings = "r_inner" in self.grid                # the ring path: no 2D map to draw
         title = _attr(attrs, "title")
         self.title = str(title) if title else self.stem
         self.n = len(self.series.get("M", []))

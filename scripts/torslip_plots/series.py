@@ -36,6 +36,9 @@ def plot_moment_twist(run, outdir):
     sc = ax.scatter(tw[1:], M[1:], c=run.steps, cmap="viridis", s=12, zorder=2, label="torslip")
     cb = fig.colorbar(sc, ax=ax)
     cb.set_label("step")
+    stopped = run.status not in ("", "done")
+    if stopped:  # where the run stopped early, and why (the file's status attribute)
+        ax.plot(tw[-1:], M[-1:], "X", color="tab:red", ms=10, zorder=3, label=f"stopped: {run.status}")
     text = []
     ref = run.reference
     if ref is not None:
@@ -58,7 +61,7 @@ def plot_moment_twist(run, outdir):
     ax.legend(loc="lower right" if np.min(M) >= 0 else "best", fontsize=8)
     if text:
         ax.set_title("; ".join(text), fontsize=8)
-    suptitle(fig, run, f"moment against twist ({run.control} control)")
+    suptitle(fig, run, f"moment against twist ({run.control} control)" + (f", stopped: {run.status}" if stopped else ""))
     return save(fig, run, "moment_twist", outdir)
 
 

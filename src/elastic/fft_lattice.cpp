@@ -142,7 +142,7 @@ Eigen::Matrix2d place_kernel(const FftWorkspace& w, const Compliance& c, double 
 
 void real_spectra(const FftWorkspace& w, const std::vector<double>& yy, std::vector<double>& sxx,
                   std::vector<double>& sxy, std::vector<double>& syy) {
-  const std::size_t nspec = w.dist / 2;
+  const std::size_t nspec = static_cast<std::size_t>(w.my) * (w.mx / 2 + 1);  // dist may hold padding
   const double* kx = w.real(0);
   const double* ky = w.real(1);
   sxx.resize(nspec);

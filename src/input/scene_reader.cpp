@@ -363,7 +363,7 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
 }
 
 void read_output(const Reader& r, const Node& n, OutputConfig& output) {
-  const Map m(r, n, "output", {"file", "csv", "fields"});
+  const Map m(r, n, "output", {"file", "csv", "fields", "compression"});
   for (const char* key : {"file", "csv"}) {
     if (!m.has(key)) continue;
     const Node v = *m.get(key);
@@ -384,6 +384,16 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
       else
         output.state = true;
     }
+  }
+  if (m.has("compression")) {  // true: the default level; false (or 0): none; else a deflate level
+    const Node c = *m.get("compression");
+    const std::string key = m.path("compression"), s = c.IsScalar() ? c.Scalar() : "";
+    if (s == "true" || s == "false")
+      output.compression = s == "true" ? default_compression : 0;
+    else if (c.IsScalar() && parse_number(s))
+      output.compression = r.integer(c, key, 0, 9);
+    else
+      r.fail(c, key, "expected true, false or a deflate level 0 to 9, got " + describe(c));
   }
 }
 

@@ -27,10 +27,6 @@ Method resolved_method(const SceneConfig& scene) {
                        "axisym solves one circle with an axisymmetric pressure in rings (contact.hertz, or a "
                        "single circle region with uniform or Hertz pressure), but " + contact +
                            "; use method: cone (or auto) for this contact");
-    if (fields)
-      throw InputError(scene.output.fields_mark, "output.fields",
-                       "method axisym records no per-element field: the traction and state maps need the 2D "
-                       "grid; use fields: [] with axisym, or method: cone (or auto) for the maps");
     if (s.operator_kind != OperatorKind::automatic)
       throw InputError(s.operator_mark, "solver.operator",
                        "method axisym has no influence operator to choose (the rings have their own "

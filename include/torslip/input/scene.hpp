@@ -120,11 +120,16 @@ struct SolverConfig {
   Mark method_mark, operator_mark, rings_mark;  // where those keys' values are (line 0 when left out)
 };
 
+// Deflate level of the /fields datasets when output.compression is left out or true
+// (docs/OUTPUT.md, "Compression", has the sizes and costs).
+inline constexpr int default_compression = 4;
+
 struct OutputConfig {
   std::string file;  // HDF5, may be empty (no HDF5 output)
   std::string csv;   // may be empty (no CSV output)
   bool traction = false;  // /fields/traction
   bool state = false;     // /fields/state
+  int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };
 

@@ -15,9 +15,9 @@ std::string axisymmetric_contact_obstacle(const SceneConfig& scene);
 // The step solver the scene runs with: `auto` becomes `axisym` when the contact can be solved in
 // rings, no per-element field is asked for (output.fields: traction and state maps need the 2D
 // grid) and solver.operator is left at auto (an explicit operator asks for the 2D grid), and `cone`
-// otherwise. Throws InputError for a choice that cannot hold: `axisym` on a scene that is not
-// axisymmetric (key solver.method), with fields (output.fields) or an explicit operator
-// (solver.operator); `solver.rings` on a scene that runs on the 2D grid (solver.rings).
+// otherwise (an explicit `axisym` records the fields per ring). Throws InputError for a choice that
+// cannot hold: `axisym` on a scene that is not axisymmetric (key solver.method) or with an explicit
+// operator (solver.operator); `solver.rings` on a scene that runs on the 2D grid (solver.rings).
 Method resolved_method(const SceneConfig& scene);
 
 }  // namespace torslip
