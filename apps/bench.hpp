@@ -17,12 +17,12 @@ namespace torslip {
 using BenchMeasure = std::function<double(const ContactGrid& grid, const InfluenceOperator& A)>;
 
 struct BenchRow {
-  std::string label;       // e.g. "cone solver, time per load step"
+  std::string label;  // e.g. "cone solver, time per load step"
   BenchMeasure measure;
-  int max_elements = 0;    // skip grids larger than this (0: no limit)
-  bool dense = true;       // run it with the dense operator (where the bench builds one)
-  bool fft = true;         // run it with the FFT operator
-  int repeats = 0;         // runs per number (0: BenchOptions::repeats)
+  int max_elements = 0;  // skip grids larger than this (0: no limit)
+  bool dense = true;     // run it with the dense operator (where the bench builds one)
+  bool fft = true;       // run it with the FFT operator
+  int repeats = 0;       // runs per number (0: BenchOptions::repeats)
 };
 
 struct BenchOptions {
@@ -31,8 +31,8 @@ struct BenchOptions {
   // Dense rows up to this many elements: 32 N² bytes, 3.2 GB at 10⁴.
   int dense_max = 10000;
   // Element counts of the dense/FFT crossover scan (empty: no scan).
-  std::vector<int> crossover_sizes = {100, 125, 150, 175, 200, 250, 300, 400, 500, 700,
-                                      1000, 2000, 5000, 10000};
+  std::vector<int> crossover_sizes = {100, 125, 150, 175,  200,  250,  300,
+                                      400, 500, 700, 1000, 2000, 5000, 10000};
   int repeats = 5;  // timed batches per number; the median is reported
   // A batch repeats the apply until it has run this long, so short applies are timed above
   // the clock's resolution.
@@ -47,12 +47,12 @@ struct BenchOptions {
   // The seed paper's spheres loaded in one step from the unloaded state to 0.26 N·m, about half
   // the largest moment: the hardest step of a ramp (every element starts in stick).
   std::vector<int> step_sizes = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000, 500000, 1000000};
-  int step_dense_max = 2100;   // dense operator rows up to this many elements
+  int step_dense_max = 2100;  // dense operator rows up to this many elements
   // Sizes that also get a row with the cone solver's nested start off (solver.nested_start: off).
   std::vector<int> step_plain_sizes = {10000, 100000, 1000000};
   std::vector<int> step_rings = {25, 50, 100, 200, 400, 800};  // the axisymmetric path
-  int cycle_n = 256;           // the cycle row: elements across the contact (0: no cycle row)
-  int cycle_steps = 100;       // steps of its one moment cycle
+  int cycle_n = 256;      // the cycle row: elements across the contact (0: no cycle row)
+  int cycle_steps = 100;  // steps of its one moment cycle
 };
 
 // Writes the report to `out`; returns 0 (a process exit code).

@@ -1,6 +1,6 @@
 // torslip: the command line. Wires the scene file, the driver and the exit status together.
-#include <CLI/CLI.hpp>
 #include <malloc.h>
+#include <CLI/CLI.hpp>
 
 #include <unistd.h>
 
@@ -17,9 +17,9 @@
 #include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
+#include "torslip/errors.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/run/run_scene.hpp"
-#include "torslip/errors.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -59,21 +59,28 @@ void add_study(CLI::App& app, StudyCommand& c) {
       app.add_subcommand("study", "error against run time: the scene on several grids and solvers");
   torslip::StudyOptions& sopt = c.opt;
   study->add_option("CONFIG", c.config, "scene file (YAML)")->required();
-  study->add_option("--grids", c.grids, "elements across (axisym: rings across the radius), comma-separated")->capture_default_str();
-  study->add_option("--solvers", c.solvers, "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")->capture_default_str();
-  study->add_option("--repeat", c.repeat, "runs per row; the median wall time is kept")->capture_default_str();
+  study->add_option("--grids", c.grids, "elements across (axisym: rings across the radius), comma-separated")
+      ->capture_default_str();
+  study
+      ->add_option("--solvers", c.solvers,
+                   "solvers, comma-separated (cone, auto, paper-lp, paper-nlp, axisym)")
+      ->capture_default_str();
+  study->add_option("--repeat", c.repeat, "runs per row; the median wall time is kept")
+      ->capture_default_str();
   study->add_option("-o,--output", sopt.csv, "CSV table (default outputs/<scene>_study.csv)");
   study->add_flag("--richardson", sopt.richardson,
                   "closed form: add the Richardson-extrapolated final twist error (a scene without one is "
                   "always measured against the Richardson limit of its finest grids)");
-  study->add_option("--plot-dir", sopt.plot_dir, "folder for the error-against-time plot (default: beside the CSV)");
+  study->add_option("--plot-dir", sopt.plot_dir,
+                    "folder for the error-against-time plot (default: beside the CSV)");
   study->add_flag("--no-plot", c.no_plot, "write the table only");
 }
 
 void add_bench(CLI::App& app, BenchCommand& c) {
   c.app = app.add_subcommand("bench", "time and memory of the influence operators and of a load step");
   c.app->add_option("-o,--output", c.out, "Markdown report (default: standard output)");
-  c.app->add_option("--step-max", c.step_max, "largest grid (elements) of the per-step rows")->capture_default_str();
+  c.app->add_option("--step-max", c.step_max, "largest grid (elements) of the per-step rows")
+      ->capture_default_str();
   c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
 }
 
@@ -85,7 +92,8 @@ struct CyclesCommand {
 void add_cycles(CLI::App& app, CyclesCommand& c) {
   c.app = app.add_subcommand("cycles", "rainflow cycles of a run's history (ASTM E1049) with their energy");
   c.app->add_option("RUN", c.opt.run_path, "the run's HDF5 file")->required();
-  c.app->add_option("-o,--output", c.opt.csv_path, "CSV table (default: RUN_cycles.csv beside the run's file)");
+  c.app->add_option("-o,--output", c.opt.csv_path,
+                    "CSV table (default: RUN_cycles.csv beside the run's file)");
 }
 
 // The progress line on stderr: in place on a terminal, else a line every few seconds

@@ -7,8 +7,8 @@
 namespace torslip::testing {
 
 namespace detail {
-inline double gauss_kronrod(const std::function<double(double)>& f, double a, double b,
-                            double& error, double& magnitude) {
+inline double gauss_kronrod(const std::function<double(double)>& f, double a, double b, double& error,
+                            double& magnitude) {
   static const double xk[8] = {0.991455371120812639, 0.949107912342758525, 0.864864423359769073,
                                0.741531185599394440, 0.586087235467691130, 0.405845151377397167,
                                0.207784955007898468, 0.000000000000000000};
@@ -31,8 +31,8 @@ inline double gauss_kronrod(const std::function<double(double)>& f, double a, do
   return k * hl;
 }
 
-inline double adapt(const std::function<double(double)>& f, double a, double b, double whole,
-                    double tol, int depth) {
+inline double adapt(const std::function<double(double)>& f, double a, double b, double whole, double tol,
+                    int depth) {
   double error, magnitude;
   const double k = gauss_kronrod(f, a, b, error, magnitude);
   // Tolerance shared out by length; below rounding of the sum nothing more can be had.

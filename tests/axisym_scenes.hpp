@@ -25,7 +25,8 @@ inline std::string spheres(const std::string& history, int rings = 0, const std:
 }
 
 inline std::string moment_ramp(double to, int steps) {
-  return "  control: moment\n  segments:\n    - ramp: {to: " + num(to) + ", steps: " + std::to_string(steps) + "}\n";
+  return "  control: moment\n  segments:\n    - ramp: {to: " + num(to) + ", steps: " + std::to_string(steps) +
+         "}\n";
 }
 
 using Row = StepRow;
@@ -41,7 +42,8 @@ inline SceneRun run(const std::string& yaml) {
 inline double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 inline std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 

@@ -12,8 +12,8 @@
 namespace torslip::testing {
 
 struct CommandResult {
-  int status = -1;      // exit status, -1 when the command did not exit normally
-  std::string output;   // what it printed (the command line decides which streams)
+  int status = -1;     // exit status, -1 when the command did not exit normally
+  std::string output;  // what it printed (the command line decides which streams)
 };
 
 // Runs a /bin/sh command line through popen and reads all it prints.
@@ -31,7 +31,8 @@ inline CommandResult capture(const std::string& command) {
 // An empty folder torslip_<prefix>_<name>_<pid> in the system's temporary folder.
 inline std::filesystem::path temp_dir(const std::string& prefix, const std::string& name) {
   namespace fs = std::filesystem;
-  fs::path d = fs::temp_directory_path() / ("torslip_" + prefix + "_" + name + "_" + std::to_string(::getpid()));
+  fs::path d =
+      fs::temp_directory_path() / ("torslip_" + prefix + "_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -33,12 +33,8 @@ class Config : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
-  static void write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-  }
-  static SceneConfig parse(const std::string& text) {
-    return parse_scene(text, "scene.yaml", dir_.string());
-  }
+  static void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  static SceneConfig parse(const std::string& text) { return parse_scene(text, "scene.yaml", dir_.string()); }
   // The InputError that `text` raises (the test fails if it raises none).
   static InputError error_of(const std::string& text) {
     try {
@@ -50,8 +46,8 @@ class Config : public ::testing::Test {
     return InputError(Mark{}, "", "none");
   }
   // `text` fails at `where` ("file:line:column") on the dotted `key`.
-  static void expect_error(const std::string& text, const std::string& where,
-                           const std::string& key, const std::string& words = "") {
+  static void expect_error(const std::string& text, const std::string& where, const std::string& key,
+                           const std::string& words = "") {
     const InputError e = error_of(text);
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind(where + ":", 0), 0u) << msg;

@@ -135,7 +135,8 @@ inline double pair_G(const SceneConfig& s) {
 inline double lever(const Prepared& s) {
   double l = 0.0;
   for (int k = 0; k < s.grid.size(); ++k)
-    l += s.problem.g[k] * std::hypot(s.grid.x[k] - s.problem.centroid.x(), s.grid.y[k] - s.problem.centroid.y());
+    l += s.problem.g[k] *
+         std::hypot(s.grid.x[k] - s.problem.centroid.x(), s.grid.y[k] - s.problem.centroid.y());
   return l;
 }
 
@@ -144,8 +145,10 @@ inline void summary(const std::string& name, const Outcome& r, const std::string
                     const char* outcome = nullptr) {
   const bool failed = ::testing::Test::HasFailure();
   std::printf("[extreme] %-24s | %-4s | %zu steps, max residual %.1e, <= %d iterations | %s\n", name.c_str(),
-              outcome ? outcome : failed ? "FAIL" : "pass", r.rows.size(), r.max_residual, r.max_iterations,
-              what.c_str());
+              outcome  ? outcome
+              : failed ? "FAIL"
+                       : "pass",
+              r.rows.size(), r.max_residual, r.max_iterations, what.c_str());
   std::fflush(stdout);
 }
 

@@ -50,8 +50,10 @@ inline std::string with_history(const std::string& text, const std::string& hist
 // The seed paper's sphere pair (tests/fixtures/spheres.yaml) with n elements across and a history
 // block, as text; `extra` is appended (a solver or output line).
 inline std::string spheres_text(int n, const std::string& history, const std::string& extra = "") {
-  return with_history(replaced(fixture_text("spheres.yaml"), "grid: {n: 12}", "grid: {n: " + std::to_string(n) + "}"),
-                      history) + extra;
+  return with_history(
+             replaced(fixture_text("spheres.yaml"), "grid: {n: 12}", "grid: {n: " + std::to_string(n) + "}"),
+             history) +
+         extra;
 }
 
 // ---- histories made in C++ ----
@@ -95,7 +97,11 @@ inline HistoryConfig history(Control control, std::vector<SegmentConfig> segment
   h.segments = std::move(segments);
   return h;
 }
-inline HistoryConfig moments(std::vector<SegmentConfig> segments) { return history(Control::moment, std::move(segments)); }
-inline HistoryConfig twists(std::vector<SegmentConfig> segments) { return history(Control::twist, std::move(segments)); }
+inline HistoryConfig moments(std::vector<SegmentConfig> segments) {
+  return history(Control::moment, std::move(segments));
+}
+inline HistoryConfig twists(std::vector<SegmentConfig> segments) {
+  return history(Control::twist, std::move(segments));
+}
 
 }  // namespace torslip::testing

@@ -60,8 +60,8 @@ inline ContactGrid small_grid(int n) {
 }
 
 inline std::vector<Column> columns() {
-  return {{"step", true},       {"segment", true},   {"M", false, "N*m"}, {"twist", false, "rad"},
-          {"xc", false, "m"},   {"residual", false}, {"iterations", true}};
+  return {{"step", true},     {"segment", true},   {"M", false, "N*m"}, {"twist", false, "rad"},
+          {"xc", false, "m"}, {"residual", false}, {"iterations", true}};
 }
 
 // Row k: awkward values (thirds, tiny, NaN, negative zero, a large integer) to test precision.
@@ -102,8 +102,7 @@ class TempDir : public ::testing::Test {
     std::string name = std::string(info->test_suite_name()) + "_" + info->name();
     for (char& c : name)
       if (c == '/') c = '_';  // parameterised names hold slashes
-    dir_ = fs::temp_directory_path() /
-           ("torslip_test_output_" + std::to_string(getpid()) + "_" + name);
+    dir_ = fs::temp_directory_path() / ("torslip_test_output_" + std::to_string(getpid()) + "_" + name);
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

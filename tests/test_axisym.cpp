@@ -58,7 +58,8 @@ TEST(Axisym, FullStickStiffnessIsMindlins) {
 // decides it.
 TEST(Axisym, GradedRingsBeatUniformOnes) {
   const Spheres sp;
-  const std::string stuck = replaced(spheres_text(24, moment_ramp(0.3, 1)), "friction: 0.1", "friction: 1.0e6");
+  const std::string stuck =
+      replaced(spheres_text(24, moment_ramp(0.3, 1)), "friction: 0.1", "friction: 1.0e6");
   const SceneConfig stuck_scene = parse_scene(stuck, "t.yaml");
   const SceneConfig lubkin = parse_scene(spheres(moment_ramp(0.3, 30)), "t.yaml");
   const std::vector<Target> ramp = expand_history(lubkin.history);
@@ -89,19 +90,24 @@ TEST(Axisym, GradedRingsBeatUniformOnes) {
     }
     EXPECT_LT(stiffness_err[1], stiffness_err[0] / 5.0) << "n = " << n;
     EXPECT_LT(ramp_err[1], ramp_err[0] / 2.0) << "n = " << n;
-    std::printf("[axisym] %3d rings, uniform / graded: stuck-disc stiffness error %.2e / %.2e, largest Lubkin ramp "
-                "twist error %.2e / %.2e\n", n, stiffness_err[0], stiffness_err[1], ramp_err[0], ramp_err[1]);
+    std::printf(
+        "[axisym] %3d rings, uniform / graded: stuck-disc stiffness error %.2e / %.2e, largest Lubkin ramp "
+        "twist error %.2e / %.2e\n",
+        n, stiffness_err[0], stiffness_err[1], ramp_err[0], ramp_err[1]);
   }
 }
 
-// Torsion depends on G alone (docs/REFERENCE_DERIVATIONS.md): ν = 0 and ν = 0.5 at the same G give the same ring
-// solution, to rounding of c = Σ(1 − ν)/G + Σ ν/G.
+// Torsion depends on G alone (docs/REFERENCE_DERIVATIONS.md): ν = 0 and ν = 0.5 at the same G give the same
+// ring solution, to rounding of c = Σ(1 − ν)/G + Σ ν/G.
 TEST(Axisym, TorsionDependsOnTheShearModulusAlone) {
   std::vector<double> twist;
   for (const char* body : {"{E: 160.0e9, nu: 0.0}", "{E: 240.0e9, nu: 0.5}"}) {
-    const std::string yaml = std::string("bodies:\n  - ") + body + "\n  - rigid\nfriction: 0.1\ncontact:\n  regions:\n"
-                             "    - {shape: circle, radius: 1.0e-3, pressure: {hertz: {p0: 1.0e9}}}\ngrid: {n: 8}\n"
-                             "history:\n" + moment_ramp(0.03, 3) + "solver: {method: axisym}\n";
+    const std::string yaml =
+        std::string("bodies:\n  - ") + body +
+        "\n  - rigid\nfriction: 0.1\ncontact:\n  regions:\n"
+        "    - {shape: circle, radius: 1.0e-3, pressure: {hertz: {p0: 1.0e9}}}\ngrid: {n: 8}\n"
+        "history:\n" +
+        moment_ramp(0.03, 3) + "solver: {method: axisym}\n";
     SceneRun r = run(yaml);
     ASSERT_EQ(r.status, RunStatus::done) << r.message;
     twist.push_back(r.rows.back().twist);
@@ -138,7 +144,8 @@ TEST(Axisym, LubkinRampWithTheDefaultRings) {
             last_stick = k;
             stick += g.area[k];
           }
-        const double c = std::sqrt(stick / pi), c_ref = reference::lubkin_stick_radius(d.target.value, sp.f, sp.P, sp.a);
+        const double c = std::sqrt(stick / pi),
+                     c_ref = reference::lubkin_stick_radius(d.target.value, sp.f, sp.P, sp.a);
         double width = 0.0;
         for (int k = 0; k < g.size(); ++k)
           if (g.r_inner[k] <= c_ref && c_ref <= g.r_outer[k]) width = g.r_outer[k] - g.r_inner[k];
@@ -154,9 +161,10 @@ TEST(Axisym, LubkinRampWithTheDefaultRings) {
   EXPECT_LT(final_err, 5e-4) << "the seed paper's example: exact pair twist 2.53424e-3 rad";
   EXPECT_NEAR(sim.state().motion.twist, sp.twist(0.3), 5e-4 * sp.twist(0.3));
   EXPECT_LT(worst, 5e-4);
-  std::printf("[axisym] Lubkin ramp, %d rings: final twist %.4e from exact, largest over the ramp %.2e, "
-              "stick radius within %.2f ring widths\n",
-              default_rings, rel(sim.state().motion.twist, sp.twist(0.3)), worst, worst_c);
+  std::printf(
+      "[axisym] Lubkin ramp, %d rings: final twist %.4e from exact, largest over the ramp %.2e, "
+      "stick radius within %.2f ring widths\n",
+      default_rings, rel(sim.state().motion.twist, sp.twist(0.3)), worst, worst_c);
 }
 
 // The twist error over the whole ramp shrinks as the rings refine (n, 2n, 4n, 8n). The stick
@@ -188,9 +196,11 @@ TEST(Axisym, UnloadingAndReloadingFollowMasing) {
     SCOPED_TRACE(fraction);
     const double Ms = fraction * sp.Mmax();
     const int n = 100;
-    SceneRun loop = run(spheres("  control: moment\n  segments:\n    - ramp: {to: " + num(Ms) + ", steps: 6}\n"
-                           "    - ramp: {to: " + num(-Ms) + ", steps: 12}\n    - ramp: {to: " + num(Ms) +
-                               ", steps: 12}\n", n));
+    SceneRun loop = run(spheres("  control: moment\n  segments:\n    - ramp: {to: " + num(Ms) +
+                                    ", steps: 6}\n"
+                                    "    - ramp: {to: " +
+                                    num(-Ms) + ", steps: 12}\n    - ramp: {to: " + num(Ms) + ", steps: 12}\n",
+                                n));
     ASSERT_EQ(loop.status, RunStatus::done) << loop.message;
     // The rings' virgin curve at the half-moments (M* − M)/2 = M*/12, 2M*/12, ..., M*.
     SceneRun virgin = run(spheres(moment_ramp(Ms, 12), n));
@@ -203,14 +213,15 @@ TEST(Axisym, UnloadingAndReloadingFollowMasing) {
       EXPECT_NEAR(down, gs - 2.0 * virgin.rows[k - 1].twist, 1e-9 * gs) << "unloading step " << k;
       EXPECT_NEAR(up, -gs + 2.0 * virgin.rows[k - 1].twist, 1e-9 * gs) << "reloading step " << k;
       const double M = loop.rows[5 + k].target;
-      exact_err = std::max(exact_err, std::abs(down - (sp.twist(Ms) - 2.0 * sp.twist((Ms - M) / 2.0))) / sp.twist(Ms));
+      exact_err = std::max(exact_err,
+                           std::abs(down - (sp.twist(Ms) - 2.0 * sp.twist((Ms - M) / 2.0))) / sp.twist(Ms));
     }
     EXPECT_NEAR(loop.rows.back().twist, gs, 1e-9 * gs) << "the loop closes";
     // Against the closed form the branch inherits the virgin curve's error at 100 rings (below
     // 3e-4 of the twist over the Lubkin ramp), doubled by the branch's factor 2 and some margin.
     EXPECT_LT(exact_err, 1e-3) << "against Masing on Lubkin's curve";
-    std::printf("[axisym] Masing at %.1f M_max, %d rings: unloading branch %.1e from the closed form\n", fraction, n,
-                exact_err);
+    std::printf("[axisym] Masing at %.1f M_max, %d rings: unloading branch %.1e from the closed form\n",
+                fraction, n, exact_err);
     // The same with the reference helpers the 2D tests use.
     std::vector<double> moments;
     for (const Row& row : loop.rows) moments.push_back(row.target);
@@ -221,8 +232,8 @@ TEST(Axisym, UnloadingAndReloadingFollowMasing) {
 }
 
 // A Deresiewicz cycle ±M*: the frictional work of the last cycle against the closed form
-// W = 4M*γ* − 8∫_0^{M*} γ_v dM (docs/REFERENCE_DERIVATIONS.md) shrinks as the rings refine, and equals the loop
-// area ∮ M dγ up to the time discretisation (trapezoidal area against end-of-step forces).
+// W = 4M*γ* − 8∫_0^{M*} γ_v dM (docs/REFERENCE_DERIVATIONS.md) shrinks as the rings refine, and equals the
+// loop area ∮ M dγ up to the time discretisation (trapezoidal area against end-of-step forces).
 TEST(Axisym, DeresiewiczCycleDissipation) {
   const Spheres sp;
   const double Ms = 0.6 * sp.Mmax();
@@ -230,7 +241,8 @@ TEST(Axisym, DeresiewiczCycleDissipation) {
   double previous = 1.0;
   for (int n : {25, 50, 100}) {
     SceneRun r = run(spheres("  control: moment\n  segments:\n    - cycle: {amplitude: " + num(Ms) +
-                            ", cycles: 2, steps_per_cycle: 40, shape: triangle}\n", n));
+                                 ", cycles: 2, steps_per_cycle: 40, shape: triangle}\n",
+                             n));
     ASSERT_EQ(r.status, RunStatus::done) << r.message;
     ASSERT_EQ(r.rows.size(), 80u);
     // One loop: from the first peak +M* (step 9) through −M* to the second peak (step 49).
@@ -253,15 +265,16 @@ TEST(Axisym, DeresiewiczCycleDissipation) {
 // a reversal unloads elastically at once. Under moment control a target at or past it stops the
 // run with exit 3 before the step, every finished step kept.
 TEST(Axisym, GrossSlip) {
-  SceneRun r = run(spheres("  control: twist\n  segments:\n    - ramp: {to: 0.02, steps: 10}\n    - ramp: {to: 0.2, steps: 3}\n"
-                      "    - ramp: {to: 0.0, steps: 4}\n"));
+  SceneRun r = run(spheres(
+      "  control: twist\n  segments:\n    - ramp: {to: 0.02, steps: 10}\n    - ramp: {to: 0.2, steps: 3}\n"
+      "    - ramp: {to: 0.0, steps: 4}\n"));
   ASSERT_EQ(r.status, RunStatus::done) << r.message;
   const RingProblem& p = *r.sim->rings();
   EXPECT_NEAR(p.max_moment, (p.bound.array() * p.rings.moment.array()).sum(), 1e-15 * p.max_moment);
   const Spheres sp;
   EXPECT_NEAR(p.max_moment / sp.Mmax(), 1.0, 1e-4) << "3 pi f P a / 16 within the rings' error";
-  std::printf("[axisym] largest moment, %d rings: %.8g N*m, %.1e from 3 pi f P a/16\n", p.size(), p.max_moment,
-              p.max_moment / sp.Mmax() - 1.0);
+  std::printf("[axisym] largest moment, %d rings: %.8g N*m, %.1e from 3 pi f P a/16\n", p.size(),
+              p.max_moment, p.max_moment / sp.Mmax() - 1.0);
   EXPECT_NEAR(r.sim->max_moment(), p.max_moment, 0.0);
   for (std::size_t i = 10; i <= 12; ++i) {
     EXPECT_NEAR(r.rows[i].M, p.max_moment, 1e-12 * p.max_moment) << "step " << i;
@@ -275,7 +288,8 @@ TEST(Axisym, GrossSlip) {
   EXPECT_NE(over.message.find("largest moment the contact can carry"), std::string::npos) << over.message;
 
   // Just below it only the innermost rings stick, and the step converges.
-  SceneRun near = run(spheres("  control: moment\n  segments:\n    - table: {values: [" + num(0.999999 * p.max_moment) + "]}\n"));
+  SceneRun near = run(spheres("  control: moment\n  segments:\n    - table: {values: [" +
+                              num(0.999999 * p.max_moment) + "]}\n"));
   ASSERT_EQ(near.status, RunStatus::done) << near.message;
   EXPECT_GT(near.rows[0].stick_area, 0.0);
   EXPECT_LT(near.rows[0].stick_area, 0.01 * pi * sp.a * sp.a);
@@ -309,8 +323,10 @@ TEST(Axisym, AgreesWithTheConeSolverWithinTheGridError) {
     EXPECT_NEAR(final_diff, grid_err, 0.02 * grid_err) << "n = " << n;
     EXPECT_LT(final_diff, previous_final / 3.0) << "n = " << n;
     EXPECT_LT(diff, previous / 1.5) << "n = " << n;
-    std::printf("[axisym] 2D grid n = %d against the rings: twist difference %.2e at the end (2D error %.2e), "
-                "%.2e the largest over the ramp\n", n, final_diff, grid_err, diff);
+    std::printf(
+        "[axisym] 2D grid n = %d against the rings: twist difference %.2e at the end (2D error %.2e), "
+        "%.2e the largest over the ramp\n",
+        n, final_diff, grid_err, diff);
     previous = diff;
     previous_final = final_diff;
   }

@@ -45,8 +45,8 @@ double ring_integral_by_angle(double r, double lo, double hi) {
     // asinh(x1/b) − asinh(x0/b) = asinh((x1² − x0²)/(x1 ρ0 + x0 ρ1)) where x0, x1 have one sign.
     const double dx2 = (hi - lo) * (x1 + x0);
     const double drho = dx2 / (rho1 + rho0);
-    const double dasinh = x0 * x1 > 0.0 ? std::asinh(dx2 / (x1 * rho0 + x0 * rho1))
-                                        : std::asinh(x1 / b) - std::asinh(x0 / b);
+    const double dasinh =
+        x0 * x1 > 0.0 ? std::asinh(dx2 / (x1 * rho0 + x0 * rho1)) : std::asinh(x1 / b) - std::asinh(x0 / b);
     return c * (drho + r * c * dasinh);
   };
   const double scale = hi - lo;
@@ -72,7 +72,8 @@ TEST(RingKernel, MatchesItsDefinitionAndTheEllipticForm) {
       if (alpha >= 0.3 && 1.0 - m >= 1e-4) {
         // std::comp_ellint_* take the modulus; 1 − m is rounded to about ε/(1 − m) relative.
         const double k = std::sqrt(m);
-        const double W_std = 4.0 * ((2.0 - m) * std::comp_ellint_1(k) - 2.0 * std::comp_ellint_2(k)) / ((r + s) * m);
+        const double W_std =
+            4.0 * ((2.0 - m) * std::comp_ellint_1(k) - 2.0 * std::comp_ellint_2(k)) / ((r + s) * m);
         EXPECT_NEAR(W, W_std, 1e-11 * std::abs(W)) << "s/r = " << s / r;
         worst_std = std::max(worst_std, rel(W, W_std));
       }
@@ -85,8 +86,9 @@ TEST(RingKernel, MatchesItsDefinitionAndTheEllipticForm) {
     const double W = ring_kernel_offset(r, d), lead = 2.0 / r * (std::log(8.0 * r / std::abs(d)) - 2.0);
     EXPECT_NEAR(W, lead, 1e-6 * lead) << "d/r = " << d / r;
   }
-  std::printf("[axisym] kernel: largest difference %.1e from the angle integral, %.1e from std::comp_ellint\n",
-              worst_angle, worst_std);
+  std::printf(
+      "[axisym] kernel: largest difference %.1e from the angle integral, %.1e from std::comp_ellint\n",
+      worst_angle, worst_std);
 }
 
 // Every coefficient of a 12-ring matrix, and the near and far ones of 100 rings, against the
@@ -114,7 +116,8 @@ TEST(RingKernel, InfluenceCoefficientsMatchAnIndependentQuadrature) {
     }
     // The matrix is these integrals times c/2π.
     const Eigen::MatrixXd C = ring_influence(R, 2.0);
-    EXPECT_NEAR(C(n / 2, n / 2), ring_integral(R.r[n / 2], R.lo[n / 2], R.hi[n / 2]) / pi, 1e-15 * C(n / 2, n / 2));
+    EXPECT_NEAR(C(n / 2, n / 2), ring_integral(R.r[n / 2], R.lo[n / 2], R.hi[n / 2]) / pi,
+                1e-15 * C(n / 2, n / 2));
   }
   std::printf("[axisym] influence coefficients: largest relative difference %.1e\n", worst);
 }

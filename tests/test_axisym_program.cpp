@@ -31,16 +31,21 @@ TEST(AxisymChoice, AutoTakesTheRingsOnlyWhereTheSceneQualifies) {
   std::string op = base;
   op.replace(op.find("method: auto"), 12, "method: auto, operator: fft");
   EXPECT_EQ(resolved_method(parse_scene(op, "t.yaml")), Method::cone);
-  EXPECT_EQ(resolved_method(load_scene(std::string(TORSLIP_SOURCE_DIR) + "/configs/lubkin.yaml")), Method::cone)
+  EXPECT_EQ(resolved_method(load_scene(std::string(TORSLIP_SOURCE_DIR) + "/configs/lubkin.yaml")),
+            Method::cone)
       << "lubkin.yaml asks for fields: it stays on the 2D grid";
-  const std::string two = "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n"
-                          "    - {shape: circle, radius: 1.0e-3, pressure: {uniform: 1.0e8}}\n"
-                          "    - {shape: circle, radius: 1.0e-3, center: [5.0e-3, 0.0], pressure: {uniform: 1.0e8}}\n"
-                          "grid: {n: 8}\nhistory:\n" + moment_ramp(0.01, 1);
+  const std::string two =
+      "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n"
+      "    - {shape: circle, radius: 1.0e-3, pressure: {uniform: 1.0e8}}\n"
+      "    - {shape: circle, radius: 1.0e-3, center: [5.0e-3, 0.0], pressure: {uniform: 1.0e8}}\n"
+      "grid: {n: 8}\nhistory:\n" +
+      moment_ramp(0.01, 1);
   EXPECT_EQ(resolved_method(parse_scene(two, "t.yaml")), Method::cone);
-  const std::string ellipse = "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n"
-                              "    - {shape: ellipse, semi_axes: [1.0e-3, 1.0e-3], pressure: {uniform: 1.0e8}}\n"
-                              "grid: {n: 8}\nhistory:\n" + moment_ramp(0.01, 1);
+  const std::string ellipse =
+      "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n"
+      "    - {shape: ellipse, semi_axes: [1.0e-3, 1.0e-3], pressure: {uniform: 1.0e8}}\n"
+      "grid: {n: 8}\nhistory:\n" +
+      moment_ramp(0.01, 1);
   EXPECT_EQ(resolved_method(parse_scene(ellipse, "t.yaml")), Method::cone) << "only the shape circle";
 
   // The keys themselves.
@@ -132,14 +137,16 @@ bool exists(const std::string& file, const char* path) {
 TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
   const fs::path d = temp_dir("files");
   const std::string history = "  control: moment\n  segments:\n    - ramp: {to: 0.3, steps: 5}\n";
-  const Cli rings = cli("run " + write_file(d / "r.yaml", spheres(history, 0, "auto") + "output: {fields: []}\n") + " -o " +
-                        (d / "r.h5").string() + " --csv " + (d / "r.csv").string());
+  const Cli rings =
+      cli("run " + write_file(d / "r.yaml", spheres(history, 0, "auto") + "output: {fields: []}\n") + " -o " +
+          (d / "r.h5").string() + " --csv " + (d / "r.csv").string());
   ASSERT_EQ(rings.status, 0) << rings.output;
-  EXPECT_NE(rings.output.find("axisymmetric path: 100 rings across the radius"), std::string::npos) << rings.output;
+  EXPECT_NE(rings.output.find("axisymmetric path: 100 rings across the radius"), std::string::npos)
+      << rings.output;
   EXPECT_NE(rings.output.find("grid key is not used"), std::string::npos) << rings.output;
   EXPECT_NE(rings.output.find("ring widths"), std::string::npos) << rings.output;
-  const Cli grid = cli("run " + write_file(d / "g.yaml", spheres(history, 0, "cone")) + " -o " + (d / "g.h5").string() +
-                       " --csv " + (d / "g.csv").string() + " --quiet");
+  const Cli grid = cli("run " + write_file(d / "g.yaml", spheres(history, 0, "cone")) + " -o " +
+                       (d / "g.h5").string() + " --csv " + (d / "g.csv").string() + " --quiet");
   ASSERT_EQ(grid.status, 0) << grid.output;
   EXPECT_EQ(header((d / "r.csv").string()), header((d / "g.csv").string()));
   const std::string h5 = (d / "r.h5").string();
@@ -147,8 +154,8 @@ TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
   EXPECT_EQ(attribute(h5, "operator"), "none (rings)");
   EXPECT_NE(attribute(h5, "geometry").find("axisymmetric rings"), std::string::npos);
   EXPECT_NE(attribute((d / "g.h5").string(), "geometry").find("square elements"), std::string::npos);
-  for (const char* p : {"/series/M", "/series/twist", "/series/xc", "/series/stick_fraction_0", "/grid/x", "/grid/area",
-                        "/grid/r_inner", "/grid/r_outer"})
+  for (const char* p : {"/series/M", "/series/twist", "/series/xc", "/series/stick_fraction_0", "/grid/x",
+                        "/grid/area", "/grid/r_inner", "/grid/r_outer"})
     EXPECT_TRUE(exists(h5, p)) << p;
   EXPECT_FALSE(exists(h5, "/fields"));
   EXPECT_FALSE(exists(h5, "/grid/ix"));
@@ -158,29 +165,35 @@ TEST(AxisymCli, WritesTheSameSeriesAndSaysWhichPathItTook) {
 // rings on the 2D path. Exit 1 before anything is written, naming file:line:column and the key.
 TEST(AxisymCli, BadInputNamesTheKey) {
   const fs::path d = temp_dir("bad");
-  const std::string squares = "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n"
-                              "    - {shape: rectangle, center: [-0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 1.4e8}}\n"
-                              "    - {shape: rectangle, center: [0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 7.0e7}}\n"
-                              "grid: {n: 8}\nhistory:\n" + moment_ramp(1.0, 2);
+  const std::string squares =
+      "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n"
+      "    - {shape: rectangle, center: [-0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 1.4e8}}\n"
+      "    - {shape: rectangle, center: [0.0225, 0.0], size: [0.015, 0.015], pressure: {uniform: 7.0e7}}\n"
+      "grid: {n: 8}\nhistory:\n" +
+      moment_ramp(1.0, 2);
   const std::string sph = spheres(moment_ramp(0.1, 2), 0, "auto");
   struct Case {
     const char* name;
     std::string text, where, key, says;
   } cases[] = {
-      {"two_rectangles", squares + "solver: {method: axisym}\n", ":12:18:", "solver.method", "the contact has 2 regions"},
-      {"operator", replace_all(sph, "method: auto", "method: axisym, operator: dense"), ":12:36:", "solver.operator",
-       "no influence operator"},
-      {"rings_on_the_grid", replace_all(sph, "method: auto", "method: cone, rings: 50"), ":12:31:", "solver.rings",
-       "does not take"},
-      {"rings_with_fields", replace_all(sph, "method: auto", "method: auto, rings: 50") + "output: {fields: [state]}\n",
+      {"two_rectangles", squares + "solver: {method: axisym}\n", ":12:18:", "solver.method",
+       "the contact has 2 regions"},
+      {"operator", replace_all(sph, "method: auto", "method: axisym, operator: dense"),
+       ":12:36:", "solver.operator", "no influence operator"},
+      {"rings_on_the_grid", replace_all(sph, "method: auto", "method: cone, rings: 50"),
+       ":12:31:", "solver.rings", "does not take"},
+      {"rings_with_fields",
+       replace_all(sph, "method: auto", "method: auto, rings: 50") + "output: {fields: [state]}\n",
        ":12:31:", "solver.rings", "fields"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const std::string path = write_file(d / (std::string(c.name) + ".yaml"), c.text);
-    const Cli r = cli("run " + path + " -o " + (d / "out.h5").string() + " --csv " + (d / "out.csv").string());
+    const Cli r =
+        cli("run " + path + " -o " + (d / "out.h5").string() + " --csv " + (d / "out.csv").string());
     EXPECT_EQ(r.status, 1) << r.output;
-    EXPECT_NE(r.output.find(path + c.where), std::string::npos) << "expected " << c.where << " in: " << r.output;
+    EXPECT_NE(r.output.find(path + c.where), std::string::npos)
+        << "expected " << c.where << " in: " << r.output;
     EXPECT_NE(r.output.find("key '" + c.key + "'"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(d / "out.csv")) << r.output;
@@ -193,8 +206,8 @@ TEST(AxisymCli, BadInputNamesTheKey) {
 // printing a non-finite number.
 TEST(AxisymCli, ExitStatuses) {
   const fs::path d = temp_dir("exit");
-  const Cli gross = cli("run " + write_file(d / "g.yaml", spheres(moment_ramp(0.6, 10))) + " -o " + (d / "g.h5").string() +
-                        " --csv " + (d / "g.csv").string());
+  const Cli gross = cli("run " + write_file(d / "g.yaml", spheres(moment_ramp(0.6, 10))) + " -o " +
+                        (d / "g.h5").string() + " --csv " + (d / "g.csv").string());
   EXPECT_EQ(gross.status, 3) << gross.output;
   std::ifstream in(d / "g.csv");
   int lines = 0;
@@ -202,8 +215,9 @@ TEST(AxisymCli, ExitStatuses) {
   EXPECT_EQ(lines, 1 + 8);
   std::string tiny = spheres(moment_ramp(0.1, 2));
   tiny = replace_all(tiny, "E: 207.0e9", "E: 1.0e-308");
-  const Cli nonfinite = cli("run " + write_file(d / "n.yaml", tiny) + " -o " + (d / "n.h5").string() + " --csv " +
-                            (d / "n.csv").string());
+  const Cli nonfinite = cli("run " + write_file(d / "n.yaml", tiny) + " -o " + (d / "n.h5").string() +
+                            " --csv " + (d / "n.csv").string());
   EXPECT_EQ(nonfinite.status, 2) << nonfinite.output;
-  for (const char* w : {"nan", "inf "}) EXPECT_EQ(nonfinite.output.find(w), std::string::npos) << nonfinite.output;
+  for (const char* w : {"nan", "inf "})
+    EXPECT_EQ(nonfinite.output.find(w), std::string::npos) << nonfinite.output;
 }

@@ -45,8 +45,8 @@ fs::path temp_dir(const std::string& name) { return torslip::testing::temp_dir("
 using torslip::testing::write_file;
 
 Result run_scene(const fs::path& dir, const std::string& scene, long limit_kb = 0, int timeout_s = 60) {
-  return shell(std::string(TORSLIP_BINARY) + " run " + scene + " -o " + (dir / "out.h5").string() + " --csv " +
-                   (dir / "out.csv").string() + " --quiet",
+  return shell(std::string(TORSLIP_BINARY) + " run " + scene + " -o " + (dir / "out.h5").string() +
+                   " --csv " + (dir / "out.csv").string() + " --quiet",
                limit_kb, timeout_s);
 }
 
@@ -58,8 +58,10 @@ const std::string kWithoutHistory = kValid.substr(0, kValid.find("history:"));
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
-  if (at == std::string::npos) ADD_FAILURE() << "'" << from << "' not in the scene";
-  else s.replace(at, from.size(), to);
+  if (at == std::string::npos)
+    ADD_FAILURE() << "'" << from << "' not in the scene";
+  else
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -97,9 +99,10 @@ TEST(BadInput, ValidSceneRuns) {
 TEST(BadInput, MalformedYaml) {
   const fs::path d = temp_dir("malformed");
   for (const Case& c : {
-           Case{"unclosed_flow_map", replace(kValid, "grid: {n: 12}", "grid: {n: 12"), 8, 0, "", "malformed YAML"},
-           Case{"bad_indentation", replace(kValid, "  control: moment", "  control: moment\n bad: [1"), 10, 2, "",
+           Case{"unclosed_flow_map", replace(kValid, "grid: {n: 12}", "grid: {n: 12"), 8, 0, "",
                 "malformed YAML"},
+           Case{"bad_indentation", replace(kValid, "  control: moment", "  control: moment\n bad: [1"), 10, 2,
+                "", "malformed YAML"},
            Case{"tab_indentation", replace(kValid, "  control: moment", "\tcontrol: moment"), 9, 0, "",
                 "malformed YAML"},
        })
@@ -122,16 +125,18 @@ TEST(BadInput, LeadingCommaDoesNotHang) {
 TEST(BadInput, WrongTypes) {
   const fs::path d = temp_dir("types");
   for (const Case& c : {
-           Case{"quoted_number", replace(kValid, "{E: 207.0e9, nu: 0.3}\n  - {E", "{E: \"207.0e9\", nu: 0.3}\n  - {E"),
-                2, 9, "bodies[0].E", "expected a number, got the text"},
+           Case{"quoted_number",
+                replace(kValid, "{E: 207.0e9, nu: 0.3}\n  - {E", "{E: \"207.0e9\", nu: 0.3}\n  - {E"), 2, 9,
+                "bodies[0].E", "expected a number, got the text"},
            Case{"list_for_number", replace(kValid, "friction: 0.1", "friction: [0.1]"), 4, 11, "friction",
                 "expected a number, got a list"},
            Case{"fraction_for_count", replace(kValid, "n: 12", "n: 2.5"), 7, 11, "grid.n", "whole number"},
-           Case{"infinity", replace(kValid, "P: 9600.0", "P: .inf"), 6, 36, "contact.hertz.P", "expected a number"},
-           Case{"hexadecimal", replace(kValid, "steps: 2", "steps: 0x2"), 11, 30, "history.segments[0].ramp.steps",
+           Case{"infinity", replace(kValid, "P: 9600.0", "P: .inf"), 6, 36, "contact.hertz.P",
                 "expected a number"},
-           Case{"map_for_word", replace(kValid, "control: moment", "control: {moment: 1}"), 9, 12, "history.control",
-                "expected one of"},
+           Case{"hexadecimal", replace(kValid, "steps: 2", "steps: 0x2"), 11, 30,
+                "history.segments[0].ramp.steps", "expected a number"},
+           Case{"map_for_word", replace(kValid, "control: moment", "control: {moment: 1}"), 9, 12,
+                "history.control", "expected one of"},
            Case{"fields_not_a_list", kValid + "output: {fields: traction}\n", 12, 18, "output.fields",
                 "expected a list"},
        })
@@ -141,15 +146,16 @@ TEST(BadInput, WrongTypes) {
 TEST(BadInput, MissingAndUnknownKeys) {
   const fs::path d = temp_dir("keys");
   for (const Case& c : {
-           Case{"missing_nu", replace(kValid, "{E: 207.0e9, nu: 0.3}\nfriction", "{E: 207.0e9}\nfriction"), 3, 5,
-                "bodies[1].nu", "missing key 'nu'"},
-           Case{"missing_R1", replace(kValid, "R1: 0.025, ", ""), 6, 10, "contact.hertz.R1", "missing key 'R1'"},
+           Case{"missing_nu", replace(kValid, "{E: 207.0e9, nu: 0.3}\nfriction", "{E: 207.0e9}\nfriction"), 3,
+                5, "bodies[1].nu", "missing key 'nu'"},
+           Case{"missing_R1", replace(kValid, "R1: 0.025, ", ""), 6, 10, "contact.hertz.R1",
+                "missing key 'R1'"},
            Case{"missing_history", kWithoutHistory, 1, 1, "history", "missing key"},
            Case{"unknown_nested", replace(kValid, "R2: 0.025", "R3: 0.025"), 6, 22, "contact.hertz.R3",
                 "unknown key 'R3'"},
            Case{"unknown_top", kValid + "solvr: {method: cone}\n", 12, 1, "solvr", "did you mean 'solver'?"},
-           Case{"duplicate", replace(kValid, "friction: 0.1", "friction: 0.1\nfriction: 0.2"), 5, 1, "friction",
-                "given twice"},
+           Case{"duplicate", replace(kValid, "friction: 0.1", "friction: 0.1\nfriction: 0.2"), 5, 1,
+                "friction", "given twice"},
            Case{"no_value", replace(kValid, "steps: 2", "steps:"), 11, 23, "history.segments[0].ramp.steps",
                 "has no value"},
        })
@@ -161,13 +167,15 @@ TEST(BadInput, ValuesOutOfRange) {
   for (const Case& c : {
            Case{"poisson", replace(kValid, "nu: 0.3}\n  - {E", "nu: 0.6}\n  - {E"), 2, 22, "bodies[0].nu",
                 "-1 < nu <= 0.5"},
-           Case{"negative_friction", replace(kValid, "friction: 0.1", "friction: -0.1"), 4, 11, "friction", "> 0"},
+           Case{"negative_friction", replace(kValid, "friction: 0.1", "friction: -0.1"), 4, 11, "friction",
+                "> 0"},
            Case{"grid_n", replace(kValid, "n: 12", "n: 5000"), 7, 11, "grid.n", "between 2 and 4096"},
-           Case{"tolerance", kValid + "solver: {tolerance: 2.0}\n", 12, 21, "solver.tolerance", "0 < tolerance < 1"},
+           Case{"tolerance", kValid + "solver: {tolerance: 2.0}\n", 12, 21, "solver.tolerance",
+                "0 < tolerance < 1"},
            Case{"bisections", kValid + "solver: {max_bisections: 31}\n", 12, 26, "solver.max_bisections",
                 "between 0 and 30"},
-           Case{"zero_steps", replace(kValid, "steps: 2", "steps: 0"), 11, 30, "history.segments[0].ramp.steps",
-                ">= 1"},
+           Case{"zero_steps", replace(kValid, "steps: 2", "steps: 0"), 11, 30,
+                "history.segments[0].ramp.steps", ">= 1"},
        })
     expect_refused(c, d);
 }
@@ -177,15 +185,21 @@ TEST(BadInput, OverlappingRegionsAndEmptyContact) {
   const std::string head = "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\ncontact:\n  regions:\n";
   for (const Case& c : {
            Case{"overlap",
-                head + "    - {shape: circle, radius: 1.0e-3, pressure: {uniform: 1.0e8}}\n"
-                       "    - {shape: rectangle, center: [1.5e-3, 0.0], size: [2.0e-3, 1.0e-3], pressure: {uniform: 1.0e8}}\n"
-                       "grid: {n: 16}\n" + kHistory,
+                head +
+                    "    - {shape: circle, radius: 1.0e-3, pressure: {uniform: 1.0e8}}\n"
+                    "    - {shape: rectangle, center: [1.5e-3, 0.0], size: [2.0e-3, 1.0e-3], pressure: "
+                    "{uniform: 1.0e8}}\n"
+                    "grid: {n: 16}\n" +
+                    kHistory,
                 6, 7, "contact.regions[1]", "contact.regions[0] and contact.regions[1] overlap"},
            Case{"empty_list", head.substr(0, head.size() - 1) + " []\ngrid: {n: 16}\n" + kHistory, 4, 12,
                 "contact.regions", "empty"},
            Case{"self_intersecting",
-                head + "    - shape: polygon\n      vertices: [[0, 0], [1.0e-3, 1.0e-3], [1.0e-3, 0], [0, 1.0e-3]]\n"
-                       "      pressure: {uniform: 1.0e8}\ngrid: {n: 16}\n" + kHistory,
+                head +
+                    "    - shape: polygon\n      vertices: [[0, 0], [1.0e-3, 1.0e-3], [1.0e-3, 0], [0, "
+                    "1.0e-3]]\n"
+                    "      pressure: {uniform: 1.0e8}\ngrid: {n: 16}\n" +
+                    kHistory,
                 6, 17, "contact.regions[0].vertices", "intersect"},
        })
     expect_refused(c, d);
@@ -197,10 +211,13 @@ TEST(BadInput, OverlappingRegionsAndEmptyContact) {
 // operator's side of this, the finest grid of the scene format, is in test_extreme.cpp.)
 TEST(BadInput, DenseGridTooLargeForMemory) {
   const fs::path d = temp_dir("memory");
-  const std::string path = write_file(d / "memory.yaml", "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\n"
-                                                    "contact:\n  regions:\n"
-                                                    "    - {shape: rectangle, size: [1.0, 1.0], pressure: {uniform: 1.0e6}}\n"
-                                                    "grid: {h: 5.0e-3}\n" + kHistory + "solver: {operator: dense}\n");
+  const std::string path =
+      write_file(d / "memory.yaml",
+                 "bodies: [{E: 207.0e9, nu: 0.3}, rigid]\nfriction: 0.1\n"
+                 "contact:\n  regions:\n"
+                 "    - {shape: rectangle, size: [1.0, 1.0], pressure: {uniform: 1.0e6}}\n"
+                 "grid: {h: 5.0e-3}\n" +
+                     kHistory + "solver: {operator: dense}\n");
   const Result r = run_scene(d, path, 4L * 1024 * 1024, 60);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find(path + ":6:7:"), std::string::npos) << r.output;
@@ -220,12 +237,14 @@ TEST(BadInput, HistoryFileWithABadLine) {
     const char* name;
     std::string file, where, says;
   } cases[] = {
-      {"plain", "plain.txt", (d / "plain.txt").string() + ":5:1:", "expected one number per line, got '0.3x'"},
+      {"plain", "plain.txt",
+       (d / "plain.txt").string() + ":5:1:", "expected one number per line, got '0.3x'"},
       {"csv", "table.csv", (d / "table.csv").string() + ":4:5:", "expected a number, got 'abc'"},
   };
   for (const H& h : cases) {
     SCOPED_TRACE(h.name);
-    const std::string scene = write_file(d / (std::string(h.name) + ".yaml"), head + "    - file: {path: " + h.file + "}\n");
+    const std::string scene =
+        write_file(d / (std::string(h.name) + ".yaml"), head + "    - file: {path: " + h.file + "}\n");
     const Result r = run_scene(d, scene);
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find(h.where), std::string::npos) << r.output;
@@ -245,7 +264,8 @@ TEST(BadInput, SceneFileMissingOrAFolder) {
   const fs::path d = temp_dir("scene");
   Result r = run_scene(d, (d / "nothere.yaml").string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find((d / "nothere.yaml").string() + ": the scene file does not exist"), std::string::npos)
+  EXPECT_NE(r.output.find((d / "nothere.yaml").string() + ": the scene file does not exist"),
+            std::string::npos)
       << r.output;
   r = run_scene(d, d.string());
   EXPECT_EQ(r.status, 1);
@@ -268,16 +288,19 @@ TEST(BadInput, OutputPathThatCannotBeWritten) {
     std::printf("[bad input] %-20s exit %d: %s", "unwritable output", r.status, r.output.c_str());
   }
   // From the scene's output.file, the message should point at that key (line 12 here).
-  const std::string from_scene = write_file(d / "from_scene.yaml", kValid + "output: {file: " + bad_h5 + "}\n");
-  const Result r = shell(std::string(TORSLIP_BINARY) + " run " + from_scene + " --csv " + (d / "ok2.csv").string() +
-                             " --quiet", 0, 60);
+  const std::string from_scene =
+      write_file(d / "from_scene.yaml", kValid + "output: {file: " + bad_h5 + "}\n");
+  const Result r = shell(
+      std::string(TORSLIP_BINARY) + " run " + from_scene + " --csv " + (d / "ok2.csv").string() + " --quiet",
+      0, 60);
   EXPECT_EQ(r.status, 1) << r.output;
   if (r.output.find(from_scene + ":12:") == std::string::npos ||
       r.output.find("key 'output.file'") == std::string::npos) {
     // known failure: the recorder's message "cannot write PATH: ..." carries no scene location:
     // OutputConfig has no Mark and run_scene/main.cpp pass the runtime_error on as it is.
-    GTEST_SKIP() << "known failure: unwritable output.file not reported at file:line:column, key 'output.file': "
-                 << r.output;
+    GTEST_SKIP()
+        << "known failure: unwritable output.file not reported at file:line:column, key 'output.file': "
+        << r.output;
   }
 }
 
@@ -288,8 +311,9 @@ TEST(BadInput, ExistingOutputFilesAreOverwritten) {
   const std::string h5 = (d / "o.h5").string(), csv = (d / "o.csv").string();
   write_file(h5, "not an HDF5 file\n");
   write_file(csv, "old,content\n1,2\n3,4\n5,6\n7,8\n");
-  const Result r = shell(std::string(TORSLIP_BINARY) + " run " + write_file(d / "s.yaml", kValid) + " -o " + h5 +
-                             " --csv " + csv + " --quiet", 0, 60);
+  const Result r = shell(std::string(TORSLIP_BINARY) + " run " + write_file(d / "s.yaml", kValid) + " -o " +
+                             h5 + " --csv " + csv + " --quiet",
+                         0, 60);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(csv);
   std::string header;

@@ -62,7 +62,8 @@ bool has_attribute(const std::string& file, const std::string& name) {
 TEST(Cli, DefaultSceneWritesEveryNameOfTheInterface) {
   const fs::path d = temp_dir("default");
   const std::string h5 = (d / "lubkin.h5").string(), csv = (d / "lubkin.csv").string();
-  const Result r = run("run " + std::string(TORSLIP_SOURCE_DIR) + "/configs/lubkin.yaml -o " + h5 + " --csv " + csv);
+  const Result r =
+      run("run " + std::string(TORSLIP_SOURCE_DIR) + "/configs/lubkin.yaml -o " + h5 + " --csv " + csv);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("exact"), std::string::npos) << r.output;
   for (const char* name : {"step", "segment", "M", "twist", "dx", "dy", "xc", "yc", "stick_fraction",
@@ -87,10 +88,11 @@ TEST(Cli, DefaultSceneWritesEveryNameOfTheInterface) {
 
 TEST(Cli, FieldsOnlyWhereAsked) {
   const fs::path d = temp_dir("fields");
-  const std::string scene = write_file(d / "s.yaml", kSpheres +
-                                  "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.1, steps: 2}\n"
-                                  "output: {file: " + (d / "s.h5").string() + ", csv: " + (d / "s.csv").string() +
-                                  ", fields: []}\n");
+  const std::string scene = write_file(
+      d / "s.yaml", kSpheres +
+                        "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.1, steps: 2}\n"
+                        "output: {file: " +
+                        (d / "s.h5").string() + ", csv: " + (d / "s.csv").string() + ", fields: []}\n");
   const Result r = run("run " + scene + " --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(r.output.empty()) << r.output;
@@ -116,8 +118,8 @@ TEST(Cli, BadScenesExitOneNamingFileLineColumnAndKey) {
     const std::string path = write_file(d / (c.name + ".yaml"), c.text);
     const Result r = run("run " + path + " -o " + (d / "x.h5").string() + " --csv " + (d / "x.csv").string());
     EXPECT_EQ(r.status, 1) << c.name << ": " << r.output;
-    const std::regex where(std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                           ":" + std::to_string(c.line) + ":[0-9]+:");
+    const std::regex where(std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + ":" +
+                           std::to_string(c.line) + ":[0-9]+:");
     EXPECT_TRUE(std::regex_search(r.output, where)) << c.name << ": " << r.output;
     EXPECT_NE(r.output.find(c.key), std::string::npos) << c.name << ": " << r.output;
   }
@@ -130,9 +132,11 @@ TEST(Cli, GrossSlipUnderMomentControlExitsThreeAndKeepsEveryFinishedStep) {
     SCOPED_TRACE(method);
     const fs::path d = temp_dir(std::string("gross_") + method);
     const std::string h5 = (d / "g.h5").string(), csv = (d / "g.csv").string();
-    const std::string scene = write_file(d / "g.yaml", kSpheres +
-                                    "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.6, steps: 10}\n"
-                                    "solver: {method: " + method + "}\n");
+    const std::string scene = write_file(
+        d / "g.yaml", kSpheres +
+                          "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.6, steps: 10}\n"
+                          "solver: {method: " +
+                          method + "}\n");
     const Result r = run("run " + scene + " -o " + h5 + " --csv " + csv);
     EXPECT_EQ(r.status, 3) << r.output;
     EXPECT_NE(r.output.find("largest moment"), std::string::npos) << r.output;

@@ -17,7 +17,9 @@ class ProductsOnly final : public InfluenceOperator {
  public:
   explicit ProductsOnly(const InfluenceOperator& A) : A_(A) {}
   int size() const override { return A_.size(); }
-  void apply(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> u) const override { A_.apply(q, u); }
+  void apply(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> u) const override {
+    A_.apply(q, u);
+  }
   Eigen::Matrix2d self_block(int k) const override { return A_.self_block(k); }
 
  private:
@@ -87,7 +89,8 @@ TEST(ConePaths, LatticePreconditionerKeepsCgIterationsFromGrowing) {
   // (docs/PERFORMANCE.md, "Preconditioner"). Both reach the same twist.
   std::vector<double> lattice_its, diagonal_its;
   for (const int n : {32, 64, 128}) {
-    SceneConfig sc = torslip::testing::spheres(n, torslip::testing::moments({torslip::testing::ramp(0.26, 1)}));
+    SceneConfig sc =
+        torslip::testing::spheres(n, torslip::testing::moments({torslip::testing::ramp(0.26, 1)}));
     sc.solver.nested_start = false;
     const ContactGrid grid = build_grid(sc);
     const Compliance c = pair_compliance(sc.body1, sc.body2);

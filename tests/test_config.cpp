@@ -137,9 +137,9 @@ TEST_F(Config, DefaultsWhereKeysAreLeftOut) {
   text = replaced(text, "title: Lubkin torsion of two steel spheres\n", "");
   text = replaced(text, "solver: {method: auto, tolerance: 1.0e-10}\n", "");
   text = replaced(text,
-                 "output:\n  file: outputs/lubkin.h5\n  csv: outputs/lubkin.csv\n  fields: "
-                 "[traction, state]\n",
-                 "");
+                  "output:\n  file: outputs/lubkin.h5\n  csv: outputs/lubkin.csv\n  fields: "
+                  "[traction, state]\n",
+                  "");
   const SceneConfig s = parse(text);
   EXPECT_EQ(s.contact.hertz->R2, std::numeric_limits<double>::infinity());
   EXPECT_EQ(s.title, "");
@@ -178,6 +178,6 @@ TEST_F(Config, LatticePreconditionerIsOnUnlessTurnedOff) {
   EXPECT_TRUE(parse(on).solver.lattice_preconditioner);
   const std::string off = replaced(kHertzScene, "method: auto,", "method: auto, preconditioner: diagonal,");
   EXPECT_FALSE(parse(off).solver.lattice_preconditioner);
-  expect_error(replaced(kHertzScene, "method: auto,", "method: auto, preconditioner: jacobi,"), "scene.yaml:17:40",
-               "solver.preconditioner", "diagonal");
+  expect_error(replaced(kHertzScene, "method: auto,", "method: auto, preconditioner: jacobi,"),
+               "scene.yaml:17:40", "solver.preconditioner", "diagonal");
 }

@@ -18,9 +18,8 @@ using namespace torslip::testing;
 TEST_F(Config, MisspeltKey) {
   expect_error(replaced(kHertzScene, "friction: 0.1", "frction: 0.1"), "scene.yaml:5:1", "frction",
                "did you mean 'friction'?");
-  expect_error(replaced(kHertzScene, "steps_per_cycle: 80", "steps_per_cyle: 80"),
-               "scene.yaml:14:54", "history.segments[2].cycle.steps_per_cyle",
-               "did you mean 'steps_per_cycle'?");
+  expect_error(replaced(kHertzScene, "steps_per_cycle: 80", "steps_per_cyle: 80"), "scene.yaml:14:54",
+               "history.segments[2].cycle.steps_per_cyle", "did you mean 'steps_per_cycle'?");
 }
 
 TEST_F(Config, NegativeModulus) {
@@ -29,8 +28,7 @@ TEST_F(Config, NegativeModulus) {
 }
 
 TEST_F(Config, MissingSection) {
-  expect_error(replaced(kHertzScene, "grid: {n: 20}\n", ""), "scene.yaml:1:1", "grid",
-               "missing key 'grid'");
+  expect_error(replaced(kHertzScene, "grid: {n: 20}\n", ""), "scene.yaml:1:1", "grid", "missing key 'grid'");
   const std::string no_bodies =
       replaced(kHertzScene, "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 2.0e11, nu: 0.28}\n", "");
   expect_error(no_bodies, "scene.yaml:1:1", "bodies", "missing key 'bodies'");
@@ -40,10 +38,10 @@ TEST_F(Config, WrongType) {
   expect_error(replaced(kHertzScene, "P: 9600.0", "P: heavy"), "scene.yaml:7:35", "contact.hertz.P",
                "expected a number");
   // A quoted number is text.
-  expect_error(replaced(kHertzScene, "R1: 0.025", "R1: \"0.025\""), "scene.yaml:7:15",
-               "contact.hertz.R1", "expected a number, got the text");
-  expect_error(replaced(kHertzScene, "grid: {n: 20}", "grid: {n: [20]}"), "scene.yaml:8:11",
-               "grid.n", "got a list");
+  expect_error(replaced(kHertzScene, "R1: 0.025", "R1: \"0.025\""), "scene.yaml:7:15", "contact.hertz.R1",
+               "expected a number, got the text");
+  expect_error(replaced(kHertzScene, "grid: {n: 20}", "grid: {n: [20]}"), "scene.yaml:8:11", "grid.n",
+               "got a list");
 }
 
 TEST_F(Config, PoissonRatioAboveHalf) {
@@ -53,15 +51,14 @@ TEST_F(Config, PoissonRatioAboveHalf) {
 }
 
 TEST_F(Config, GridWithBothNAndH) {
-  expect_error(replaced(kHertzScene, "grid: {n: 20}", "grid: {n: 20, h: 1.0e-4}"), "scene.yaml:8:15",
-               "grid", "exactly one of 'n' or 'h'");
-  expect_error(replaced(kHertzScene, "grid: {n: 20}", "grid: {}"), "scene.yaml:8:7", "grid",
-               "exactly one");
+  expect_error(replaced(kHertzScene, "grid: {n: 20}", "grid: {n: 20, h: 1.0e-4}"), "scene.yaml:8:15", "grid",
+               "exactly one of 'n' or 'h'");
+  expect_error(replaced(kHertzScene, "grid: {n: 20}", "grid: {}"), "scene.yaml:8:7", "grid", "exactly one");
 }
 
 TEST_F(Config, UnknownSegmentKind) {
-  expect_error(replaced(kHertzScene, "- ramp:", "- rmp:"), "scene.yaml:12:7",
-               "history.segments[0].rmp", "unknown segment kind 'rmp' (did you mean 'ramp'?)");
+  expect_error(replaced(kHertzScene, "- ramp:", "- rmp:"), "scene.yaml:12:7", "history.segments[0].rmp",
+               "unknown segment kind 'rmp' (did you mean 'ramp'?)");
 }
 
 TEST_F(Config, BadHistoryFileLine) {
@@ -120,8 +117,8 @@ TEST_F(Config, IntegerKeys) {
 TEST_F(Config, MissingKeyPointsAtItsMap) {
   expect_error(replaced(kHertzScene, "{to: 0.3, steps: 30}", "{to: 0.3}"), "scene.yaml:12:13",
                "history.segments[0].ramp.steps", "missing key 'steps'");
-  expect_error(replaced(kHertzScene, "  control: moment\n", ""), "scene.yaml:10:3",
-               "history.control", "missing key 'control'");
+  expect_error(replaced(kHertzScene, "  control: moment\n", ""), "scene.yaml:10:3", "history.control",
+               "missing key 'control'");
 }
 
 TEST_F(Config, Bodies) {
@@ -131,27 +128,25 @@ TEST_F(Config, Bodies) {
                "exactly two");
   expect_error(replaced(kHertzScene, "  - {E: 2.0e11, nu: 0.28}\n", "  - rigd\n"), "scene.yaml:4:5",
                "bodies[1]", "did you mean 'rigid'?");
-  expect_error(replaced(kHertzScene, "nu: 0.28}", "nu: 0.28, G: 1}"), "scene.yaml:4:27",
-               "bodies[1].G", "unknown key");
+  expect_error(replaced(kHertzScene, "nu: 0.28}", "nu: 0.28, G: 1}"), "scene.yaml:4:27", "bodies[1].G",
+               "unknown key");
 }
 
 TEST_F(Config, ContactForms) {
   const std::string both = replaced(kHertzScene, "  hertz: {R1: 0.025, R2: 0.03, P: 9600.0}\n",
-                                   "  hertz: {R1: 0.025, R2: 0.03, P: 9600.0}\n  regions: []\n");
+                                    "  hertz: {R1: 0.025, R2: 0.03, P: 9600.0}\n  regions: []\n");
   expect_error(both, "scene.yaml:8:3", "contact", "exactly one of 'hertz' or 'regions'");
   expect_error(replaced(kHertzScene, "friction: 0.1\n", ""), "scene.yaml:1:1", "friction",
                "missing key 'friction'");
-  expect_error(replaced(kHertzScene, "P: 9600.0", "P: 0"), "scene.yaml:7:35", "contact.hertz.P",
-               "> 0");
+  expect_error(replaced(kHertzScene, "P: 9600.0", "P: 0"), "scene.yaml:7:35", "contact.hertz.P", "> 0");
 }
 
 TEST_F(Config, Regions) {
   // Region 1 has no friction of its own.
   expect_error(replaced(kRegionScene, "friction: 0.2\n", ""), "scene.yaml:12:7", "friction",
                "contact.regions[1] has no friction");
-  expect_error(
-      replaced(kRegionScene, "pressure: {uniform: 140.0e6}", "pressure: {hertz: {p0: 1.0e9}}"),
-      "scene.yaml:11:18", "contact.regions[0].pressure.hertz", "circle or an ellipse");
+  expect_error(replaced(kRegionScene, "pressure: {uniform: 140.0e6}", "pressure: {hertz: {p0: 1.0e9}}"),
+               "scene.yaml:11:18", "contact.regions[0].pressure.hertz", "circle or an ellipse");
   expect_error(replaced(kRegionScene, "radius: 0.005", "radius: -0.005"), "scene.yaml:15:15",
                "contact.regions[1].radius", "> 0");
   expect_error(replaced(kRegionScene, "radius: 0.005", "size: [1, 1]"), "scene.yaml:15:7",
@@ -168,19 +163,18 @@ TEST_F(Config, Regions) {
 
 TEST_F(Config, Polygons) {
   const std::string tri = "vertices: [[0.0, -0.03], [0.01, -0.03], [0.0, -0.02]]";
-  expect_error(replaced(kRegionScene, tri, "vertices: [[0.0, -0.03], [0.01, -0.03]]"),
-               "scene.yaml:23:17", "contact.regions[3].vertices", "at least 3");
+  expect_error(replaced(kRegionScene, tri, "vertices: [[0.0, -0.03], [0.01, -0.03]]"), "scene.yaml:23:17",
+               "contact.regions[3].vertices", "at least 3");
   expect_error(replaced(kRegionScene, tri, "vertices: [[0, 0], [1, 0], [2, 0]]"), "scene.yaml:23:17",
                "contact.regions[3].vertices", "zero area");
   // A bow tie crosses itself.
-  expect_error(replaced(kRegionScene, tri, "vertices: [[0, 0], [1, 1], [1, 0], [0, 1]]"),
-               "scene.yaml:23:17", "contact.regions[3].vertices", "must not intersect itself");
-  expect_error(replaced(kRegionScene, tri, "vertices: [[0, 0], [1, 0], [1, 1], [0, 0]]"),
-               "scene.yaml:23:18", "contact.regions[3].vertices[0]", "coincide");
+  expect_error(replaced(kRegionScene, tri, "vertices: [[0, 0], [1, 1], [1, 0], [0, 1]]"), "scene.yaml:23:17",
+               "contact.regions[3].vertices", "must not intersect itself");
+  expect_error(replaced(kRegionScene, tri, "vertices: [[0, 0], [1, 0], [1, 1], [0, 0]]"), "scene.yaml:23:18",
+               "contact.regions[3].vertices[0]", "coincide");
   // A polygon touching itself at a vertex is refused too; a concave one is fine.
-  expect_error(
-      replaced(kRegionScene, tri, "vertices: [[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 1]]"),
-      "scene.yaml:23:17", "contact.regions[3].vertices");
+  expect_error(replaced(kRegionScene, tri, "vertices: [[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 1]]"),
+               "scene.yaml:23:17", "contact.regions[3].vertices");
   const SceneConfig s =
       parse(replaced(kRegionScene, tri, "vertices: [[0, 0], [2, 0], [1, 1], [2, 2], [0, 2]]"));
   EXPECT_EQ(s.contact.regions[3].vertices.size(), 5u);
@@ -189,21 +183,20 @@ TEST_F(Config, Polygons) {
 TEST_F(Config, Segments) {
   expect_error(replaced(kHertzScene, "    - hold: {steps: 2}\n", "      hold: {steps: 2}\n"),
                "scene.yaml:13:7", "history.segments[0].hold", "one kind");
-  expect_error(replaced(kHertzScene, "steps_per_cycle: 80, shape: sine",
-                       "steps_per_cycle: 3, shape: triangle"),
-               "scene.yaml:14:71", "history.segments[2].cycle.steps_per_cycle", ">= 4");
+  expect_error(
+      replaced(kHertzScene, "steps_per_cycle: 80, shape: sine", "steps_per_cycle: 3, shape: triangle"),
+      "scene.yaml:14:71", "history.segments[2].cycle.steps_per_cycle", ">= 4");
   expect_error(replaced(kHertzScene, "shape: sine", "shape: square"), "scene.yaml:14:82",
                "history.segments[2].cycle.shape", "unknown wave shape");
-  expect_error(replaced(kHertzScene, "values: [0.1, 0.25, -0.1]", "values: [0.1, x]"),
-               "scene.yaml:15:29", "history.segments[3].table.values[1]", "expected a number");
+  expect_error(replaced(kHertzScene, "values: [0.1, 0.25, -0.1]", "values: [0.1, x]"), "scene.yaml:15:29",
+               "history.segments[3].table.values[1]", "expected a number");
   expect_error(replaced(kHertzScene, "values: [0.1, 0.25, -0.1]", "values: []"), "scene.yaml:15:23",
                "history.segments[3].table.values", "empty");
-  expect_error(
-      replaced(kHertzScene, "    - hold: {steps: 2}\n",
-              "    - repeat: {times: 2, segments: [{hold: {steps: 2}}, {hodl: {steps: 1}}]}\n"),
-      "scene.yaml:13:58", "history.segments[1].repeat.segments[1].hodl", "did you mean 'hold'?");
   expect_error(replaced(kHertzScene, "    - hold: {steps: 2}\n",
-                       "    - repeat: {times: 1.0e9, segments: [{hold: {steps: 100}}]}\n"),
+                        "    - repeat: {times: 2, segments: [{hold: {steps: 2}}, {hodl: {steps: 1}}]}\n"),
+               "scene.yaml:13:58", "history.segments[1].repeat.segments[1].hodl", "did you mean 'hold'?");
+  expect_error(replaced(kHertzScene, "    - hold: {steps: 2}\n",
+                        "    - repeat: {times: 1.0e9, segments: [{hold: {steps: 100}}]}\n"),
                "scene.yaml:12:5", "history.segments", "at most");
   expect_error(replaced(kHertzScene, "shape: sine", "shape: sine, growth: 0"), "scene.yaml:14:96",
                "history.segments[2].cycle.growth", "> 0");
@@ -216,12 +209,12 @@ TEST_F(Config, SolverAndOutput) {
                "solver.tolerance", "0 < tolerance < 1");
   expect_error(replaced(kHertzScene, "tolerance: 1.0e-10", "tolerance: 1.0e-10, max_bisections: 31"),
                "scene.yaml:17:60", "solver.max_bisections", "between 0 and 30");
-  expect_error(replaced(kHertzScene, "method: auto", "method: paper_lp"), "scene.yaml:17:18",
-               "solver.method", "did you mean 'paper-lp'?");
+  expect_error(replaced(kHertzScene, "method: auto", "method: paper_lp"), "scene.yaml:17:18", "solver.method",
+               "did you mean 'paper-lp'?");
   expect_error(replaced(kHertzScene, "fields: [traction, state]", "fields: [traction, stress]"),
                "scene.yaml:21:22", "output.fields[1]", "unknown field 'stress'");
-  expect_error(replaced(kHertzScene, "csv: outputs/lubkin.csv", "cvs: outputs/lubkin.csv"),
-               "scene.yaml:20:3", "output.cvs", "did you mean 'csv'?");
+  expect_error(replaced(kHertzScene, "csv: outputs/lubkin.csv", "cvs: outputs/lubkin.csv"), "scene.yaml:20:3",
+               "output.cvs", "did you mean 'csv'?");
 }
 
 TEST_F(Config, MalformedYaml) {
@@ -229,8 +222,8 @@ TEST_F(Config, MalformedYaml) {
   EXPECT_EQ(e.mark().file, "scene.yaml");
   EXPECT_GT(e.mark().line, 0);
   EXPECT_NE(std::string(e.what()).find("malformed YAML"), std::string::npos);
-  expect_error(replaced(kHertzScene, "friction: 0.1\n", "friction: 0.1\nfriction: 0.2\n"),
-               "scene.yaml:6:1", "friction", "given twice");
+  expect_error(replaced(kHertzScene, "friction: 0.1\n", "friction: 0.1\nfriction: 0.2\n"), "scene.yaml:6:1",
+               "friction", "given twice");
   // Marked where the second document starts, at its "---".
   expect_error(kHertzScene + "---\ntitle: again\n", "scene.yaml:22:1", "", "more than one");
   expect_error("", "scene.yaml:1:1", "", "empty");

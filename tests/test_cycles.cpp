@@ -78,8 +78,8 @@ TEST(CycleTable, DeresiewiczLoopEnergyAgainstMasing) {
   const std::string src = TORSLIP_SOURCE_DIR;
   const std::string scene_path = src + "/configs/validation/deresiewicz_loop.yaml";
   const std::string h5 = (dir / "r.h5").string(), csv = (dir / "c.csv").string();
-  ASSERT_EQ(testing::capture(std::string(TORSLIP_BINARY) + " run " + scene_path + " -o " + h5 +
-                             " --csv " + (dir / "r.csv").string() + " --quiet 2>&1")
+  ASSERT_EQ(testing::capture(std::string(TORSLIP_BINARY) + " run " + scene_path + " -o " + h5 + " --csv " +
+                             (dir / "r.csv").string() + " --quiet 2>&1")
                 .status,
             0);
   const auto cli = testing::capture(std::string(TORSLIP_BINARY) + " cycles " + h5 + " -o " + csv + " 2>&1");

@@ -37,8 +37,8 @@ void expect_identical_runs(const std::string& scene) {
   for (int run = 0; run < 3; ++run) {
     csv[run] = (dir / ("r" + std::to_string(run) + ".csv")).string();
     const std::string cmd = "TORSLIP_FFTW_WISDOM=" + cache + " " + TORSLIP_BINARY + " run " +
-                            std::string(TORSLIP_SOURCE_DIR) + "/" + scene + " -o " +
-                            (dir / "r.h5").string() + " --csv " + csv[run] + " --quiet 2>&1";
+                            std::string(TORSLIP_SOURCE_DIR) + "/" + scene + " -o " + (dir / "r.h5").string() +
+                            " --csv " + csv[run] + " --quiet 2>&1";
     const auto r = testing::capture(cmd);
     ASSERT_EQ(r.status, 0) << r.output;
   }

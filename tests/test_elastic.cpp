@@ -125,18 +125,19 @@ TEST_P(RectangleIntegralsTest, MatchAdaptiveQuadrature) {
   EXPECT_NEAR(I.inv_r, I.xx + I.yy, 1e-14 * I.inv_r);  // X²/r³ + Y²/r³ = 1/r
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SelfNearFar, RectangleIntegralsTest,
-    ::testing::Values(FieldPoint{0, 0, 1, 1},             // self term, centre
-                      FieldPoint{0.3, -0.1, 1, 1},        // inside, off centre
-                      FieldPoint{0.5, 0.2, 1, 1},         // on an edge
-                      FieldPoint{1, 0, 1, 1}, FieldPoint{0, 1, 1, 1}, FieldPoint{1, 1, 1, 1},
-                      FieldPoint{2, 0, 1, 1}, FieldPoint{2, 2, 1, 1}, FieldPoint{-2, 3, 1, 1},
-                      FieldPoint{5, 0, 1, 1}, FieldPoint{5, 5, 1, 1}, FieldPoint{-5, -1, 1, 1},
-                      FieldPoint{40, 0, 1, 1}, FieldPoint{0, -40, 1, 1}, FieldPoint{40, 40, 1, 1},
-                      FieldPoint{40, -17, 1, 1},
-                      FieldPoint{0, 0, 2, 0.5}, FieldPoint{1.5, 0.25, 2, 0.5},  // not square
-                      FieldPoint{3, -2, 2, 0.5}));
+INSTANTIATE_TEST_SUITE_P(SelfNearFar, RectangleIntegralsTest,
+                         ::testing::Values(FieldPoint{0, 0, 1, 1},       // self term, centre
+                                           FieldPoint{0.3, -0.1, 1, 1},  // inside, off centre
+                                           FieldPoint{0.5, 0.2, 1, 1},   // on an edge
+                                           FieldPoint{1, 0, 1, 1}, FieldPoint{0, 1, 1, 1},
+                                           FieldPoint{1, 1, 1, 1}, FieldPoint{2, 0, 1, 1},
+                                           FieldPoint{2, 2, 1, 1}, FieldPoint{-2, 3, 1, 1},
+                                           FieldPoint{5, 0, 1, 1}, FieldPoint{5, 5, 1, 1},
+                                           FieldPoint{-5, -1, 1, 1}, FieldPoint{40, 0, 1, 1},
+                                           FieldPoint{0, -40, 1, 1}, FieldPoint{40, 40, 1, 1},
+                                           FieldPoint{40, -17, 1, 1}, FieldPoint{0, 0, 2, 0.5},
+                                           FieldPoint{1.5, 0.25, 2, 0.5},  // not square
+                                           FieldPoint{3, -2, 2, 0.5}));
 
 TEST(RectangleIntegrals, SymmetriesAndSelfTerm) {
   const double h = 2.5e-4;

@@ -78,9 +78,8 @@ TEST(Extreme, NearGrossSlipTheStickZoneShrinksToAFewElements) {
     EXPECT_GE(row.stick_elements, 1) << "step " << i;
     EXPECT_GT(row.twist, r.rows[i - 1].twist) << "the twist grows with the moment, step " << i;
     // The stick zone's size follows Lubkin's c within about an element of rounding.
-    const double c_exact = reference::lubkin_stick_radius(row.M / s->problem.max_moment *
-                                                              reference::lubkin_max_moment(0.1, hs.P, hs.a),
-                                                          0.1, hs.P, hs.a);
+    const double c_exact = reference::lubkin_stick_radius(
+        row.M / s->problem.max_moment * reference::lubkin_max_moment(0.1, hs.P, hs.a), 0.1, hs.P, hs.a);
     const double c_grid = std::sqrt(row.stick_area / std::numbers::pi);
     EXPECT_NEAR(c_grid, c_exact, 1.0 * h) << "step " << i;
     detail += fmt("%.5g M_max: %.0f stick elements; ", row.M / s->problem.max_moment, row.stick_elements);
@@ -124,11 +123,12 @@ TEST(Extreme, TinyStepsFollowTheStickDiscStiffness) {
   for (double k : slope) EXPECT_NEAR(k, slope[0], 1e-3 * slope[0]);
   // And they match the stick disc within the grid error of the stick radius at n = 16.
   EXPECT_NEAR(slope[0], tangent, 0.10 * tangent);
-  summary("tiny_steps", r,
-          fmt("dtwist/dM = %.4g rad/(N*m), stick disc 3/(16 G c^3) = %.4g (%+.1f %%); increments equal to %.1e",
-              slope[0], tangent, 100.0 * (slope[0] - tangent) / tangent,
-              (*std::max_element(slope.begin(), slope.end()) - *std::min_element(slope.begin(), slope.end())) /
-                  slope[0]));
+  summary(
+      "tiny_steps", r,
+      fmt("dtwist/dM = %.4g rad/(N*m), stick disc 3/(16 G c^3) = %.4g (%+.1f %%); increments equal to %.1e",
+          slope[0], tangent, 100.0 * (slope[0] - tangent) / tangent,
+          (*std::max_element(slope.begin(), slope.end()) - *std::min_element(slope.begin(), slope.end())) /
+              slope[0]));
 }
 
 // ---- one step from 0 to 0.95 M_max against a hundred ---------------------------------------
@@ -211,7 +211,7 @@ TEST(Extreme, TwistScalesAsOneOverTheShearModulus) {
       EXPECT_EQ(r.rows[i].stick_elements, rr.rows[i].stick_elements);
       worst = std::max(worst, rel(r.rows[i].twist * G, rr.rows[i].twist * Gs));
     }
-    summary(name, r, fmt("twist = %.4g rad; twist*G_pair equals the steel value to %.1e", r.rows.back().twist, worst));
+    summary(name, r,
+            fmt("twist = %.4g rad; twist*G_pair equals the steel value to %.1e", r.rows.back().twist, worst));
   }
 }
-

@@ -30,8 +30,10 @@ TEST(Extreme, ThinEllipseAndRectangleAtAnyAngle) {
       const RegionConfig& rg = s->scene.contact.regions[0];
       const double p = rg.pressure.value, f = *s->scene.friction;
       const bool ellipse = rg.shape == Shape::ellipse;
-      const double P = ellipse ? std::numbers::pi * rg.semi_axes.x() * rg.semi_axes.y() * p : rg.size.prod() * p;
-      const double Mmax = ellipse ? 4.0 * f * P * rg.semi_axes.x() / (3.0 * std::numbers::pi) : f * P * rg.size.x() / 4.0;
+      const double P =
+          ellipse ? std::numbers::pi * rg.semi_axes.x() * rg.semi_axes.y() * p : rg.size.prod() * p;
+      const double Mmax =
+          ellipse ? 4.0 * f * P * rg.semi_axes.x() / (3.0 * std::numbers::pi) : f * P * rg.size.x() / 4.0;
       // Cut cells carry the exact load at their centres: an error of order (h/L)² in the lever.
       EXPECT_NEAR(s->grid.P.sum(), P, 1e-9 * P);
       EXPECT_NEAR(s->problem.max_moment, Mmax, 2e-3 * Mmax);
@@ -86,13 +88,14 @@ TEST(Extreme, RegionsWhosePressuresDifferByTenThousand) {
   EXPECT_GT(heavy_stick, 0.0);
   const Row& last = r.rows.back();
   const double xc = -last.dy / last.twist, yc = last.dx / last.twist;
-  EXPECT_NEAR(xc, xh, 0.5 * h);  // at 0.95 M_max
+  EXPECT_NEAR(xc, xh, 0.5 * h);    // at 0.95 M_max
   EXPECT_NEAR(yc, 0.0, 1e-6 * h);  // the scene is symmetric about y = 0
   const Row& first = r.rows.front();
   const double xc0 = -first.dy / first.twist;
   EXPECT_NEAR(xc0, xh, 0.5 * h);  // already at 0.05 M_max
   summary("pressure_ratio_1e4", r,
-          fmt("centre of rotation at x = %.4g mm (0.05 M_max), %.4g mm (0.95 M_max); heavy square's centre -22.5 mm; "
+          fmt("centre of rotation at x = %.4g mm (0.05 M_max), %.4g mm (0.95 M_max); heavy square's centre "
+              "-22.5 mm; "
               "light square all slip, heavy stick fraction %.3f",
               1e3 * xc0, 1e3 * xc, heavy_stick / s->grid.region_area[0]));
 }
@@ -129,8 +132,8 @@ TEST(Extreme, RegionOfASingleElement) {
   EXPECT_GE(first_slip, 0);
   EXPECT_TRUE(state.slip[kb]);
   summary("single_element_region", r,
-          fmt("the single element slips from step %.0f (%.1f M_max) on, its force on the friction circle", first_slip,
-              0.1 * (first_slip + 1)));
+          fmt("the single element slips from step %.0f (%.1f M_max) on, its force on the friction circle",
+              first_slip, 0.1 * (first_slip + 1)));
 }
 
 // ---- a grid of 2 elements across -----------------------------------------------------------
@@ -165,4 +168,3 @@ TEST(Extreme, GridOfTwoElementsAcross) {
               r.rows.back().twist / r.rows.back().M, compliance,
               rel(r.rows.back().twist / r.rows.back().M, compliance)));
 }
-

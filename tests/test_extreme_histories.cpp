@@ -50,10 +50,11 @@ TEST(Extreme, TenThousandStepsWithoutDrift) {
   // Masing: the loop is symmetric, and the first peak (virgin curve) is the loop's tip.
   EXPECT_NEAR(bottom(25), -top(25), 1e-6 * top(25));
   EXPECT_NEAR(top(0), top(25), 1e-3 * top(25));
-  summary("long_history_1e4", r,
-          fmt("shakedown over cycles 2-25: %.1e; then turning-point twists drift %.1e and dissipation per cycle "
-              "%.1e over 225 cycles (relative); loop tips %+.1e of each other",
-              settle, drift, wdrift, (bottom(25) + top(25)) / top(25)));
+  summary(
+      "long_history_1e4", r,
+      fmt("shakedown over cycles 2-25: %.1e; then turning-point twists drift %.1e and dissipation per cycle "
+          "%.1e over 225 cycles (relative); loop tips %+.1e of each other",
+          settle, drift, wdrift, (bottom(25) + top(25)) / top(25)));
 }
 
 // ---- the moment reversed at every step ------------------------------------------------------
@@ -84,4 +85,3 @@ TEST(Extreme, SignReversalAtEveryStep) {
           fmt("twist alternates %.6g / %.6g rad, repeating to %.1e; first reversal lands at %+.2e of -theta*",
               r.rows[2].twist, r.rows[3].twist, alt, (r.rows[1].twist + t0) / t0));
 }
-

@@ -83,19 +83,22 @@ TEST(Extreme, LargestGridIsRefusedBeforeAllocating) {
 // coefficients are infinite and no step can be finite.
 TEST(Extreme, NonFiniteCompliance) {
   const std::string d = temp_dir("nonfinite");
-  const Cli r = run_cli("run " + extreme_scene("nonfinite_compliance") + " -o " + d + "/n.h5 --csv " + d + "/n.csv");
+  const Cli r =
+      run_cli("run " + extreme_scene("nonfinite_compliance") + " -o " + d + "/n.h5 --csv " + d + "/n.csv");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("at step 0"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
   EXPECT_TRUE(csv_rows(d + "/n.csv").empty());
   Outcome none;
-  summary("nonfinite_compliance", none, "exit 2 at step 0: 'the iteration produced a non-finite value'; CSV empty");
+  summary("nonfinite_compliance", none,
+          "exit 2 at step 0: 'the iteration produced a non-finite value'; CSV empty");
 }
 
 // P = 1e300 N: Σ g|x − c| overflows while the scene is set up.
 TEST(Extreme, OverflowingLoadNeverPrintsANaN) {
   const std::string d = temp_dir("overflow");
-  const Cli r = run_cli("run " + extreme_scene("overflowing_load") + " -o " + d + "/o.h5 --csv " + d + "/o.csv");
+  const Cli r =
+      run_cli("run " + extreme_scene("overflowing_load") + " -o " + d + "/o.h5 --csv " + d + "/o.csv");
   EXPECT_TRUE(r.status == 1 || r.status == 2) << r.output;
   EXPECT_TRUE(csv_rows(d + "/o.csv").empty());
   // known failure: the run does stop (exit 2 at step 0, "non-finite state"), but first prints
@@ -104,7 +107,8 @@ TEST(Extreme, OverflowingLoadNeverPrintsANaN) {
   // checking it is finite.
   if (mentions_nonfinite(r.output)) {
     Outcome none;
-    summary("overflowing_load", none, "exit 2 at step 0, but '-nan' printed and stored as max_moment", "known failure");
+    summary("overflowing_load", none, "exit 2 at step 0, but '-nan' printed and stored as max_moment",
+            "known failure");
     GTEST_SKIP() << "known failure: max_moment = -nan printed and stored before the run stops: " << r.output;
   }
   Outcome none;
@@ -116,7 +120,8 @@ TEST(Extreme, OverflowingLoadNeverPrintsANaN) {
 // onto the friction disc then returns zero. The correct outcome is M = M_max in gross slip.
 TEST(Extreme, HugeTwistIsGrossSlipOrAnError) {
   const std::string d = temp_dir("twist");
-  const Cli r = run_cli("run " + extreme_scene("huge_twist") + " -o " + d + "/t.h5 --csv " + d + "/t.csv --quiet");
+  const Cli r =
+      run_cli("run " + extreme_scene("huge_twist") + " -o " + d + "/t.h5 --csv " + d + "/t.csv --quiet");
   const auto rows = csv_rows(d + "/t.csv");
   ASSERT_GE(rows.size(), 2u) << r.output;
   const double Mmax = 0.53362225076514336;  // the n = 6 grid's largest moment
@@ -128,8 +133,11 @@ TEST(Extreme, HugeTwistIsGrossSlipOrAnError) {
       // wrong number (cone.cpp and contact_residual in problem.cpp: z.norm() overflows; hypot or
       // a scaled norm avoids it, or the step should fail with exit 2).
       Outcome none;
-      summary("huge_twist", none, "1e100 rad: M = M_max; 1e200 rad converges with M = " + rows[2][2] + ", no dissipation", "known failure");
-      GTEST_SKIP() << "known failure: twist 1e200 rad gives M = " << rows[2][2] << " with residual " << rows[2][15];
+      summary("huge_twist", none,
+              "1e100 rad: M = M_max; 1e200 rad converges with M = " + rows[2][2] + ", no dissipation",
+              "known failure");
+      GTEST_SKIP() << "known failure: twist 1e200 rad gives M = " << rows[2][2] << " with residual "
+                   << rows[2][15];
     }
   } else {
     EXPECT_EQ(r.status, 2) << r.output;
@@ -137,4 +145,3 @@ TEST(Extreme, HugeTwistIsGrossSlipOrAnError) {
   Outcome none;
   summary("huge_twist", none, "gross slip at M_max, or exit 2");
 }
-

@@ -1,9 +1,9 @@
 // Faults of the run's surroundings: SIGINT or SIGTERM during a run close the files cleanly with
 // every finished step (exit 130); after SIGKILL the CSV holds every finished step as complete
 // rows and the HDF5 file still opens (HDF5 C API here, h5py from Debian for the killed run).
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -135,10 +135,11 @@ void stop_cleanly(int sig, const char* name) {
   EXPECT_LT(csv.rows, 8000) << "stopped half-way";
   // Closed cleanly: every series and field holds exactly the finished steps.
   const std::string h5 = (d / "out.h5").string();
-  for (const char* s : {"/series/M", "/series/twist", "/series/residual", "/fields/traction", "/fields/state"})
+  for (const char* s :
+       {"/series/M", "/series/twist", "/series/residual", "/fields/traction", "/fields/state"})
     EXPECT_EQ(series_length(h5, s), csv.rows) << s;
-  std::printf("[faults] %s after %d rows: exit %d, CSV %d complete rows, HDF5 /series/M %ld\n", name, at_signal,
-              WEXITSTATUS(st), csv.rows, series_length(h5, "/series/M"));
+  std::printf("[faults] %s after %d rows: exit %d, CSV %d complete rows, HDF5 /series/M %ld\n", name,
+              at_signal, WEXITSTATUS(st), csv.rows, series_length(h5, "/series/M"));
 }
 
 }  // namespace
@@ -160,9 +161,11 @@ TEST(Faults, SigkillLeavesCompleteRowsAndAReadableHdf5File) {
   // h5py (Debian's python3-h5py, hence /usr/bin/python3) opens the killed file; the HDF5 file is
   // flushed before the CSV row of the same step, so it holds at least as many steps.
   const std::string h5 = (d / "out.h5").string();
-  const std::string cmd = "/usr/bin/python3 -c \"import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
-                          "m = f['/series/M'][:]; t = f['/fields/traction']; "
-                          "print(len(m), t.shape[0], int((m == m).all()))\" " + h5 + " 2>&1";
+  const std::string cmd =
+      "/usr/bin/python3 -c \"import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
+      "m = f['/series/M'][:]; t = f['/fields/traction']; "
+      "print(len(m), t.shape[0], int((m == m).all()))\" " +
+      h5 + " 2>&1";
   const torslip::testing::CommandResult py = torslip::testing::capture(cmd);
   const std::string& out = py.output;
   ASSERT_EQ(py.status, 0) << out;
@@ -173,6 +176,6 @@ TEST(Faults, SigkillLeavesCompleteRowsAndAReadableHdf5File) {
   EXPECT_EQ(nt, n) << out;
   EXPECT_EQ(finite, 1) << "no NaN fill in /series/M: " << out;
   EXPECT_EQ(series_length(h5, "/series/M"), n);
-  std::printf("[faults] SIGKILL after %d rows: CSV %d complete rows, h5py reads /series/M of %ld\n", at_signal,
-              csv.rows, n);
+  std::printf("[faults] SIGKILL after %d rows: CSV %d complete rows, h5py reads /series/M of %ld\n",
+              at_signal, csv.rows, n);
 }

@@ -76,8 +76,7 @@ std::vector<Case> cases() {
       {"circle", build_grid({circle(0, 0, 1e-3)}, across(37), 0.1)},
       // Two rectangles with a gap: empty lattice rows and columns between the elements.
       {"two rectangles",
-       build_grid({rectangle(-1.5e-3, 0.2e-3, 1.0e-3, 0.6e-3),
-                   rectangle(1.2e-3, -0.4e-3, 0.7e-3, 1.1e-3)},
+       build_grid({rectangle(-1.5e-3, 0.2e-3, 1.0e-3, 0.6e-3), rectangle(1.2e-3, -0.4e-3, 0.7e-3, 1.1e-3)},
                   side(0.08e-3), 0.1)},
       // Long, thin and at an angle: a sparse diagonal band across a wide lattice.
       {"thin rotated ellipse", build_grid({ellipse(2e-3, 0.15e-3, 0.6)}, across(60), 0.1)},

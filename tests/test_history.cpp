@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "torslip/input/scene.hpp"
 #include "torslip/history/history.hpp"
+#include "torslip/input/scene.hpp"
 
 using namespace torslip;
 
@@ -31,8 +31,8 @@ SegmentConfig hold(int steps) {
   return s;
 }
 
-SegmentConfig cycle(double amplitude, double mean, int cycles, int steps_per_cycle,
-                    SegmentConfig::Wave shape, double growth = 1.0) {
+SegmentConfig cycle(double amplitude, double mean, int cycles, int steps_per_cycle, SegmentConfig::Wave shape,
+                    double growth = 1.0) {
   SegmentConfig s;
   s.kind = SegmentConfig::Kind::cycle;
   s.amplitude = amplitude;
@@ -127,16 +127,15 @@ TEST(History, TriangleCycleHitsThePeaksAtTheQuarterPoints) {
 }
 
 TEST(History, GrowthScalesEachCycle) {
-  const auto t =
-      expand_history(history({cycle(1.0, 0.5, 3, 4, SegmentConfig::Wave::triangle, 0.5)}));
+  const auto t = expand_history(history({cycle(1.0, 0.5, 3, 4, SegmentConfig::Wave::triangle, 0.5)}));
   EXPECT_EQ(values(t), (std::vector<double>{1.5, 0.5, -0.5, 0.5,      // A = 1
                                             1.0, 0.5, 0.0, 0.5,       // A = 0.5
                                             0.75, 0.5, 0.25, 0.5}));  // A = 0.25
 }
 
 TEST(History, CycleLeavesItsLastValueAsTheCurrentOne) {
-  const auto t = expand_history(
-      history({ramp(1.0, 1), cycle(0.2, 0.4, 1, 4, SegmentConfig::Wave::sine), hold(1)}));
+  const auto t =
+      expand_history(history({ramp(1.0, 1), cycle(0.2, 0.4, 1, 4, SegmentConfig::Wave::sine), hold(1)}));
   ASSERT_EQ(t.size(), 6u);
   EXPECT_EQ(t[4].value, 0.4);
   EXPECT_EQ(t[5].value, 0.4);
@@ -158,8 +157,8 @@ TEST(History, TableAndRepeat) {
 }
 
 TEST(History, FileSegmentFromAScene) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("torslip_test_history_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("torslip_test_history_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "m.txt") << "# moment, N*m\n0.2\n\n-0.1\n";
   const std::string scene = R"(bodies: [{E: 2.0e11, nu: 0.3}, rigid]

@@ -10,7 +10,6 @@
 using namespace torslip;
 using namespace torslip::testing;
 
-
 class MasingBranches : public ::testing::TestWithParam<double> {};
 
 TEST_P(MasingBranches, UnloadingAndReloadingFollowMasingWithinTheGridError) {
@@ -69,7 +68,8 @@ TEST(Hysteresis, AnInnerLoopIsForgottenWhenTheBranchReachesItsTurningPoint) {
   const Spheres sp;
   const double M1 = 0.6 * sp.Mmax(), M2 = 0.1 * sp.Mmax(), M3 = 0.4 * sp.Mmax(), M4 = 0.8 * sp.Mmax();
   const int n = 16;
-  auto looped = simulate(spheres(n, moments({ramp(M1, 6), ramp(M2, 5), ramp(M3, 3), ramp(M1, 2), ramp(M4, 2)})));
+  auto looped =
+      simulate(spheres(n, moments({ramp(M1, 6), ramp(M2, 5), ramp(M3, 3), ramp(M1, 2), ramp(M4, 2)})));
   auto straight = simulate(spheres(n, moments({ramp(M1, 6), ramp(M4, 2)})));
   ASSERT_TRUE(looped->rows.back().converged && straight->rows.back().converged);
   const double g4 = straight->rows.back().twist;

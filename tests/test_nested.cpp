@@ -8,10 +8,10 @@
 
 #include "scene_runner.hpp"
 #include "solvers/cone/coarse_grid.hpp"
-#include "torslip/input/scene.hpp"
 #include "torslip/elastic/influence.hpp"
-#include "torslip/history/history.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/input/scene.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
 

@@ -60,9 +60,12 @@ TEST_F(Hdf5, WritesSeriesGridAndAttributes) {
   }
   EXPECT_EQ(string_attribute(f.id, "/series/M", "units"), "N*m");
 
-  const std::vector<std::pair<std::string, const Eigen::VectorXd*>> doubles = {
-      {"x", &grid.x}, {"y", &grid.y}, {"area", &grid.area}, {"pressure", &grid.pressure},
-      {"friction", &grid.friction}, {"P", &grid.P}};
+  const std::vector<std::pair<std::string, const Eigen::VectorXd*>> doubles = {{"x", &grid.x},
+                                                                               {"y", &grid.y},
+                                                                               {"area", &grid.area},
+                                                                               {"pressure", &grid.pressure},
+                                                                               {"friction", &grid.friction},
+                                                                               {"P", &grid.P}};
   for (const auto& [name, values] : doubles) {
     const std::string p = "/grid/" + name;
     EXPECT_EQ(dims(f.id, p), std::vector<hsize_t>{5}) << p;
@@ -217,8 +220,7 @@ TEST_F(H5py, ReadsSeriesAndAttributesAsStr) {
   const int n = 4;
   const fs::path closed = dir_ / "closed.h5", killed = dir_ / "killed.h5";
   const auto write = [&](const fs::path& path) {
-    auto* rec = new Hdf5Recorder(path.string(), columns(), small_grid(n), {true, true},
-                                 kAttributes);
+    auto* rec = new Hdf5Recorder(path.string(), columns(), small_grid(n), {true, true}, kAttributes);
     for (int k = 0; k < 3; ++k) {
       const Eigen::VectorXd t = traction(n, k);
       const Eigen::VectorXi s = state(n, k);
@@ -235,9 +237,7 @@ TEST_F(H5py, ReadsSeriesAndAttributesAsStr) {
     raise(SIGKILL);
   });
   ASSERT_TRUE(WIFSIGNALED(status)) << status;
-  {
-    std::ofstream(dir_ / "config.txt", std::ios::binary) << kAttributes[0].second;
-  }
+  { std::ofstream(dir_ / "config.txt", std::ios::binary) << kAttributes[0].second; }
   const fs::path script = dir_ / "check.py";
   std::ofstream(script) << R"(import sys, h5py, numpy as np
 closed, killed, config = sys.argv[1:4]
@@ -258,8 +258,8 @@ with h5py.File(closed, "r") as f:
     assert f.attrs["summary"] == "steps: 3"
 print("h5py ok")
 )";
-  const std::string cmd = python + " " + script.string() + " " + closed.string() + " " +
-                          killed.string() + " " + (dir_ / "config.txt").string() + " 2>&1";
+  const std::string cmd = python + " " + script.string() + " " + closed.string() + " " + killed.string() +
+                          " " + (dir_ / "config.txt").string() + " 2>&1";
   const torslip::testing::CommandResult py = torslip::testing::capture(cmd);
   const std::string& out = py.output;
   EXPECT_EQ(py.status, 0) << out;

@@ -39,8 +39,7 @@ TEST_P(Hdf5Killed, FileWithoutCloseHoldsEveryStep) {
   const int n = 6;
   const fs::path path = dir_ / "killed.h5";
   const int status = in_child([&] {
-    auto* rec = new Hdf5Recorder(path.string(), columns(), small_grid(n), {true, true},
-                                 kAttributes);
+    auto* rec = new Hdf5Recorder(path.string(), columns(), small_grid(n), {true, true}, kAttributes);
     for (int k = 0; k < 3; ++k) {
       const Eigen::VectorXd t = traction(n, k);
       const Eigen::VectorXi s = state(n, k);

@@ -159,7 +159,8 @@ TEST(PaperLp, SphereAgreesWithConeOnTheSameGrid) {
     ++differ;
     bool boundary = false;
     for (int l = 0; l < p.size(); ++l)
-      if (std::abs(g.ix[l] - g.ix[k]) + std::abs(g.iy[l] - g.iy[k]) == 1 && run->state.slip[l] != run->state.slip[k])
+      if (std::abs(g.ix[l] - g.ix[k]) + std::abs(g.iy[l] - g.iy[k]) == 1 &&
+          run->state.slip[l] != run->state.slip[k])
         boundary = true;
     EXPECT_TRUE(boundary) << "element " << k << " differs away from the stick/slip boundary";
   }

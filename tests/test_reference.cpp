@@ -19,8 +19,8 @@ constexpr double pi = std::numbers::pi;
 ::testing::AssertionResult rel_near(double value, double expected, double tol) {
   const double err = std::abs(value - expected) / std::abs(expected);
   if (err <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << value << " vs " << expected << ": relative error " << err
-                                       << " > " << tol;
+  return ::testing::AssertionFailure()
+         << value << " vs " << expected << ": relative error " << err << " > " << tol;
 }
 
 // n-point Gauss–Legendre nodes and weights on [-1, 1] (Newton on P_n).
@@ -116,7 +116,8 @@ TEST(Lubkin, TwistMatchesEllipticIntegrals) {
     const double kk = std::sqrt(1.0 - c_over_a * c_over_a);
     const double expected =
         3.0 * k.f * k.P * (std::comp_ellint_1(kk) - std::comp_ellint_2(kk)) / (4.0 * pi * k.G * k.a * k.a);
-    EXPECT_TRUE(rel_near(ref::lubkin_twist_at_stick_radius(c_over_a * k.a, k.f, k.P, k.a, k.G), expected, 1e-13));
+    EXPECT_TRUE(
+        rel_near(ref::lubkin_twist_at_stick_radius(c_over_a * k.a, k.f, k.P, k.a, k.G), expected, 1e-13));
   }
 }
 
@@ -166,8 +167,7 @@ TEST(Lubkin, MindlinLimit) {
   for (double x : {1e-6, 1e-9, 1e-12}) {
     SCOPED_TRACE(x);
     const double M = x * k.fPa();
-    EXPECT_TRUE(rel_near(ref::lubkin_twist(M, k.f, k.P, k.a, k.G), ref::mindlin_twist(M, k.G, k.a),
-                         1.0 * x));
+    EXPECT_TRUE(rel_near(ref::lubkin_twist(M, k.f, k.P, k.a, k.G), ref::mindlin_twist(M, k.G, k.a), 1.0 * x));
   }
   // Near no slip the stick-disc traction tends to Mindlin's 3Mr/(4πa³ sqrt(a² − r²)).
   const double c = k.a * (1.0 - 1e-7);
@@ -189,7 +189,8 @@ TEST(Lubkin, GrossSlipLimit) {
   for (double c_over_a : {1e-1, 3e-2}) {
     const double c = c_over_a * k.a;
     const double deficit = m_max - ref::lubkin_moment(c, k.f, k.P, k.a);
-    EXPECT_TRUE(rel_near(deficit, 8.0 / 9.0 * k.f * p0 * c * c * c, 5.0 * c_over_a * c_over_a * std::log(1.0 / c_over_a)));
+    EXPECT_TRUE(rel_near(deficit, 8.0 / 9.0 * k.f * p0 * c * c * c,
+                         5.0 * c_over_a * c_over_a * std::log(1.0 / c_over_a)));
   }
   EXPECT_TRUE(rel_near(ref::lubkin_moment(1e-4 * k.a, k.f, k.P, k.a), m_max, 1e-12));
   EXPECT_EQ(ref::lubkin_stick_radius(m_max, k.f, k.P, k.a), 0.0);
@@ -212,7 +213,8 @@ TEST(Uniform, LimitsAndInverse) {
   // Slip starts at once at the edge, but the first-order stiffness is Mindlin's.
   for (double x : {1e-4, 1e-6, 1e-8}) {
     const double M = x * k.fPa();
-    EXPECT_TRUE(rel_near(ref::uniform_twist(M, k.f, k.P, k.a, k.G), ref::mindlin_twist(M, k.G, k.a), 2.0 * x));
+    EXPECT_TRUE(
+        rel_near(ref::uniform_twist(M, k.f, k.P, k.a, k.G), ref::mindlin_twist(M, k.G, k.a), 2.0 * x));
   }
   for (double c_over_a : {0.999999, 0.9, 0.5, 0.1, 0.001}) {
     SCOPED_TRACE(c_over_a);
@@ -222,7 +224,8 @@ TEST(Uniform, LimitsAndInverse) {
     const double p = k.P / (pi * k.a * k.a);
     const double expected = k.f * p / (2.0 * k.G) * std::acosh(k.a / c);
     EXPECT_TRUE(rel_near(ref::uniform_twist_at_stick_radius(c, k.f, k.P, k.a, k.G), expected, 1e-9));
-    EXPECT_TRUE(rel_near(ref::uniform_twist(-M, k.f, k.P, k.a, k.G), -expected, c_over_a > 0.01 ? 1e-9 : 1e-6));
+    EXPECT_TRUE(
+        rel_near(ref::uniform_twist(-M, k.f, k.P, k.a, k.G), -expected, c_over_a > 0.01 ? 1e-9 : 1e-6));
   }
 }
 
@@ -240,7 +243,8 @@ TEST(Reference, IncrementalStiffnessOfStickDisc) {
     EXPECT_TRUE(rel_near(dM_l / dg_l, stiffness, 1e-7));
     // The same through the public moment → twist path.
     const double M = ref::lubkin_moment(c, k.f, k.P, k.a), dM = 1e-5 * M;
-    const double dg = ref::lubkin_twist(M + dM, k.f, k.P, k.a, k.G) - ref::lubkin_twist(M - dM, k.f, k.P, k.a, k.G);
+    const double dg =
+        ref::lubkin_twist(M + dM, k.f, k.P, k.a, k.G) - ref::lubkin_twist(M - dM, k.f, k.P, k.a, k.G);
     EXPECT_TRUE(rel_near(2.0 * dM / dg, stiffness, 1e-6));
 
     const double dM_u = ref::uniform_moment(c + h, k.f, k.P, k.a) - ref::uniform_moment(c - h, k.f, k.P, k.a);
@@ -303,7 +307,8 @@ TEST(Uniform, TractionIntegratesToMoment) {
           return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r * 2.0 * c * u;
         },
         0.0, 1.0);
-    const double slip = integrate([&](double r) { return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r; }, c, k.a);
+    const double slip =
+        integrate([&](double r) { return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r; }, c, k.a);
     EXPECT_TRUE(rel_near(2.0 * pi * (stick + slip), ref::uniform_moment(c, k.f, k.P, k.a), 1e-10));
     EXPECT_DOUBLE_EQ(ref::uniform_traction(c, c, k.f, k.P, k.a), fp);
     EXPECT_TRUE(rel_near(ref::uniform_traction(c * (1.0 - 1e-10), c, k.f, k.P, k.a), fp, 1e-4));
@@ -324,17 +329,20 @@ TEST(Reference, TwistInversesRoundTrip) {
     EXPECT_TRUE(rel_near(ref::lubkin_stick_radius_at_twist(gl, k.f, k.P, k.a, k.G), c, 1e-12));
     const double Ml = ref::lubkin_moment(c, k.f, k.P, k.a);
     EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G), Ml, 1e-12));
-    EXPECT_EQ(ref::lubkin_moment_at_twist(-gl, k.f, k.P, k.a, k.G), -ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G));
+    EXPECT_EQ(ref::lubkin_moment_at_twist(-gl, k.f, k.P, k.a, k.G),
+              -ref::lubkin_moment_at_twist(gl, k.f, k.P, k.a, k.G));
     const double gu = ref::uniform_twist_at_stick_radius(c, k.f, k.P, k.a, k.G);
     EXPECT_TRUE(rel_near(ref::uniform_stick_radius_at_twist(gu, k.f, k.P, k.a, k.G), c, 1e-12));
-    EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(gu, k.f, k.P, k.a, k.G), ref::uniform_moment(c, k.f, k.P, k.a),
-                         1e-12));
+    EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(gu, k.f, k.P, k.a, k.G),
+                         ref::uniform_moment(c, k.f, k.P, k.a), 1e-12));
   }
   EXPECT_EQ(ref::lubkin_stick_radius_at_twist(0.0, k.f, k.P, k.a, k.G), k.a);
   EXPECT_EQ(ref::lubkin_stick_radius_at_twist(INFINITY, k.f, k.P, k.a, k.G), 0.0);
-  EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(1e3, k.f, k.P, k.a, k.G), ref::lubkin_max_moment(k.f, k.P, k.a), 1e-12));
+  EXPECT_TRUE(rel_near(ref::lubkin_moment_at_twist(1e3, k.f, k.P, k.a, k.G),
+                       ref::lubkin_max_moment(k.f, k.P, k.a), 1e-12));
   EXPECT_EQ(ref::uniform_stick_radius_at_twist(0.0, k.f, k.P, k.a, k.G), k.a);
-  EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(1e3, k.f, k.P, k.a, k.G), ref::uniform_max_moment(k.f, k.P, k.a), 1e-15));
+  EXPECT_TRUE(rel_near(ref::uniform_moment_at_twist(1e3, k.f, k.P, k.a, k.G),
+                       ref::uniform_max_moment(k.f, k.P, k.a), 1e-15));
 }
 
 // The dissipation per cycle from the stick radius at the amplitude is cycle_dissipation of the
@@ -401,8 +409,8 @@ TEST(Masing, SmallAmplitudeDissipation) {
   for (double x : {2e-2, 1e-2, 5e-3, 2.5e-3}) {
     SCOPED_TRACE(x);
     const double M_star = x * k.fPa();
-    const double series = 3.0 * std::pow(M_star, 3) / (16.0 * k.G * k.f * k.P * std::pow(k.a, 4)) *
-                          (1.0 + 13.0 / 8.0 * x);
+    const double series =
+        3.0 * std::pow(M_star, 3) / (16.0 * k.G * k.f * k.P * std::pow(k.a, 4)) * (1.0 + 13.0 / 8.0 * x);
     const double err = std::abs(ref::cycle_dissipation(virgin, M_star) / series - 1.0);
     EXPECT_LT(err, 3.0 * x * x);
     EXPECT_LT(err, 0.3 * previous);  // O(x²)

@@ -13,8 +13,8 @@
 
 #include "cli_runner.hpp"
 #include "run_report_support.hpp"
-#include "torslip/input/solver_choice.hpp"
 #include "torslip/input/scene.hpp"
+#include "torslip/input/solver_choice.hpp"
 
 namespace fs = std::filesystem;
 using torslip::testing::H5File;

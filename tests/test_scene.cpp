@@ -34,8 +34,8 @@ RegionConfig circle(double cx, double cy, double r, PressureConfig::Kind kind, d
   return g;
 }
 
-RegionConfig ellipse(double cx, double cy, double a, double b, double angle,
-                     PressureConfig::Kind kind, double value) {
+RegionConfig ellipse(double cx, double cy, double a, double b, double angle, PressureConfig::Kind kind,
+                     double value) {
   RegionConfig g;
   g.shape = Shape::ellipse;
   g.center = {cx, cy};
@@ -182,8 +182,7 @@ TEST(Grid, HertzCircleTotalsAndSymmetry) {
 // over a cell by slices x = const: the inner integral in closed form, the outer one adaptive,
 // split where the slice's ends meet the cell's sides (kinks), with x = ∓a ± u² at the ellipse's
 // ends (where the slice length is a square root).
-double slice_force(double a, double b, bool hertz, double p, double x1, double x2, double y1,
-                   double y2) {
+double slice_force(double a, double b, bool hertz, double p, double x1, double x2, double y1, double y2) {
   auto slice = [=](double x) {
     if (std::abs(x) >= a) return 0.0;
     const double s = b * std::sqrt(1.0 - (x / a) * (x / a));
@@ -211,11 +210,10 @@ double slice_force(double a, double b, bool hertz, double p, double x1, double x
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double u = cuts[i], v = cuts[i + 1];
     if (u == -a)
-      sum += testing::integrate([&](double t) { return 2 * t * slice(-a + t * t); }, 0,
-                                std::sqrt(v + a), tol);
+      sum +=
+          testing::integrate([&](double t) { return 2 * t * slice(-a + t * t); }, 0, std::sqrt(v + a), tol);
     else if (v == a)
-      sum += testing::integrate([&](double t) { return 2 * t * slice(a - t * t); }, 0,
-                                std::sqrt(a - u), tol);
+      sum += testing::integrate([&](double t) { return 2 * t * slice(a - t * t); }, 0, std::sqrt(a - u), tol);
     else
       sum += testing::integrate(slice, u, v, tol);
   }
@@ -228,8 +226,8 @@ TEST(Grid, CutCellsMatchIndependentQuadrature) {
     bool hertz;
     int n;
   };
-  for (const Case& c : {Case{1e-3, 1e-3, true, 12}, Case{1e-3, 1e-3, false, 9},
-                        Case{2e-3, 0.7e-3, true, 15}, Case{0.6e-3, 1.3e-3, false, 11}}) {
+  for (const Case& c : {Case{1e-3, 1e-3, true, 12}, Case{1e-3, 1e-3, false, 9}, Case{2e-3, 0.7e-3, true, 15},
+                        Case{0.6e-3, 1.3e-3, false, 11}}) {
     const double p = 1e9;
     const RegionConfig r = c.a == c.b ? circle(0, 0, c.a, c.hertz ? kHertz : kUniform, p)
                                       : ellipse(0, 0, c.a, c.b, 0.0, c.hertz ? kHertz : kUniform, p);
@@ -237,8 +235,8 @@ TEST(Grid, CutCellsMatchIndependentQuadrature) {
     const double h = g.h, full = p * h * h;
     int cut = 0;
     for (int k = 0; k < g.size(); ++k) {
-      const double ref = slice_force(c.a, c.b, c.hertz, p, g.x[k] - h / 2, g.x[k] + h / 2,
-                                     g.y[k] - h / 2, g.y[k] + h / 2);
+      const double ref =
+          slice_force(c.a, c.b, c.hertz, p, g.x[k] - h / 2, g.x[k] + h / 2, g.y[k] - h / 2, g.y[k] + h / 2);
       EXPECT_NEAR(g.P[k], ref, 1e-11 * full) << "element " << k;
       if (g.area[k] < h * h * (1 - 1e-9)) {
         ++cut;
@@ -251,10 +249,8 @@ TEST(Grid, CutCellsMatchIndependentQuadrature) {
 
 TEST(Grid, RotatedEllipseMatchesSwappedAxes) {
   // An ellipse turned by 90° is the one with its semi-axes swapped: the same cells, same forces.
-  const ContactGrid g1 = build_grid({ellipse(0, 0, 1.4e-3, 0.8e-3, kPi / 2, kHertz, 1e9)},
-                                    across(17), 0.1);
-  const ContactGrid g2 = build_grid({ellipse(0, 0, 0.8e-3, 1.4e-3, 0.0, kHertz, 1e9)},
-                                    across(17), 0.1);
+  const ContactGrid g1 = build_grid({ellipse(0, 0, 1.4e-3, 0.8e-3, kPi / 2, kHertz, 1e9)}, across(17), 0.1);
+  const ContactGrid g2 = build_grid({ellipse(0, 0, 0.8e-3, 1.4e-3, 0.0, kHertz, 1e9)}, across(17), 0.1);
   ASSERT_EQ(g1.size(), g2.size());
   for (int k = 0; k < g1.size(); ++k) {
     EXPECT_EQ(g1.ix[k], g2.ix[k]);
@@ -267,8 +263,8 @@ TEST(Grid, RegionTotalsForEveryShape) {
   const double p = 7.0e7;
   RegionConfig poly;  // an L, clockwise, off-centre
   poly.shape = Shape::polygon;
-  poly.vertices = {{0.0, 0.0}, {0.0, 2e-3}, {0.7e-3, 2e-3}, {0.7e-3, 0.6e-3}, {1.5e-3, 0.6e-3},
-                   {1.5e-3, 0.0}};
+  poly.vertices = {{0.0, 0.0},       {0.0, 2e-3},      {0.7e-3, 2e-3},
+                   {0.7e-3, 0.6e-3}, {1.5e-3, 0.6e-3}, {1.5e-3, 0.0}};
   for (auto& v : poly.vertices) v += Eigen::Vector2d(0.31e-3, -0.17e-3);
   poly.pressure = {kUniform, p};
   const double poly_area = 2e-3 * 0.7e-3 + 0.8e-3 * 0.6e-3;
@@ -329,8 +325,8 @@ TEST(Grid, ConvergesSmoothlyWithoutStaircase) {
     SCOPED_TRACE(hertz ? "hertz" : "uniform");
     std::vector<double> scaled;
     for (int n = 20; n <= 60; ++n) {
-      const ContactGrid g = build_grid({circle(0, 0, a, hertz ? kHertz : kUniform, hertz ? p0 : pu)},
-                                       across(n), 0.1);
+      const ContactGrid g =
+          build_grid({circle(0, 0, a, hertz ? kHertz : kUniform, hertz ? p0 : pu)}, across(n), 0.1);
       double m = 0.0;
       for (int k = 0; k < g.size(); ++k) m += (g.x[k] * g.x[k] + g.y[k] * g.y[k]) * g.P[k];
       const double exact = hertz ? 4.0 / 15.0 * kPi * p0 * a * a * a * a : 0.5 * P * a * a;
@@ -370,9 +366,9 @@ TEST(Grid, DisconnectedRegionsKeepTheirLoadsAndFriction) {
 TEST(Grid, TouchingRegionsAreFine) {
   // Along a lattice line: every cell is in one region.
   {
-    const ContactGrid g = build_grid({rectangle(-0.5e-3, 0, 1e-3, 1e-3, 0, 1e8),
-                                      rectangle(0.5e-3, 0, 1e-3, 1e-3, 0, 2e8)},
-                                     across(10), 0.1);
+    const ContactGrid g =
+        build_grid({rectangle(-0.5e-3, 0, 1e-3, 1e-3, 0, 1e8), rectangle(0.5e-3, 0, 1e-3, 1e-3, 0, 2e8)},
+                   across(10), 0.1);
     EXPECT_EQ(g.size(), 50);
     EXPECT_NEAR(g.P.sum() / (3e8 * 1e-6), 1.0, 1e-13);
     for (int k = 0; k < g.size(); ++k) EXPECT_NEAR(g.pressure[k], g.region[k] == 0 ? 1e8 : 2e8, 1.0);
@@ -380,9 +376,9 @@ TEST(Grid, TouchingRegionsAreFine) {
   // Across cells: the shared cells become one element carrying both parts.
   {
     const double h = 0.2e-3;
-    const ContactGrid g = build_grid({rectangle(-0.37e-3, 0, 1.26e-3, 1e-3, 0, 1e8),
-                                      rectangle(0.63e-3, 0, 0.74e-3, 1e-3, 0, 2e8)},
-                                     across(10), 0.1);
+    const ContactGrid g = build_grid(
+        {rectangle(-0.37e-3, 0, 1.26e-3, 1e-3, 0, 1e8), rectangle(0.63e-3, 0, 0.74e-3, 1e-3, 0, 2e8)},
+        across(10), 0.1);
     EXPECT_DOUBLE_EQ(g.h, h);
     EXPECT_NEAR(g.P.sum() / (1e8 * 1.26e-6 + 2e8 * 0.74e-6), 1.0, 1e-13);
     EXPECT_NEAR(g.area.sum() / 2e-6, 1.0, 1e-13);
@@ -391,8 +387,8 @@ TEST(Grid, TouchingRegionsAreFine) {
     EXPECT_EQ(g.size(), 50);  // no cell twice
   }
   // Two circles touching at one point, a circle in a rectangle's notch... both fine.
-  EXPECT_NO_THROW(build_grid({circle(-1e-3, 0, 1e-3, kHertz, 1e9), circle(1e-3, 0, 1e-3, kHertz, 1e9)},
-                             across(31), 0.1));
+  EXPECT_NO_THROW(
+      build_grid({circle(-1e-3, 0, 1e-3, kHertz, 1e9), circle(1e-3, 0, 1e-3, kHertz, 1e9)}, across(31), 0.1));
 }
 
 TEST(Grid, OverlappingRegionsAreAnInputError) {
@@ -412,10 +408,10 @@ TEST(Grid, OverlappingRegionsAreAnInputError) {
                           across(16), 0.1),
                InputError);
   // An overlap smaller than a cell.
-  EXPECT_THROW(build_grid({rectangle(-0.5e-3, 0, 1.01e-3, 1e-3, 0, 1e8),
-                           rectangle(0.5e-3, 0, 1e-3, 1e-3, 0, 1e8)},
-                          across(7), 0.1),
-               InputError);
+  EXPECT_THROW(
+      build_grid({rectangle(-0.5e-3, 0, 1.01e-3, 1e-3, 0, 1e8), rectangle(0.5e-3, 0, 1e-3, 1e-3, 0, 1e8)},
+                 across(7), 0.1),
+      InputError);
 }
 
 TEST(Grid, BadInputIsAnInputError) {

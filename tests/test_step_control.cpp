@@ -38,8 +38,8 @@ std::string scene(int max_iterations, int max_bisections) {
   return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
          "contact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\ngrid: {n: 12}\n"
          "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.45, steps: 3}\n"
-         "solver: {method: cone, tolerance: 1.0e-10, max_iterations: " + std::to_string(max_iterations) +
-         ", max_bisections: " + std::to_string(max_bisections) + "}\n";
+         "solver: {method: cone, tolerance: 1.0e-10, max_iterations: " +
+         std::to_string(max_iterations) + ", max_bisections: " + std::to_string(max_bisections) + "}\n";
 }
 
 }  // namespace
@@ -50,7 +50,10 @@ TEST(StepControl, AStepThatDoesNotConvergeIsSplitAndTheUsersStepsAreKept) {
   std::ofstream(d / "s.yaml") << scene(4, 8);
   std::string out;
   ASSERT_EQ(run("run " + (d / "s.yaml").string() + " -o " + (d / "s.h5").string() + " --csv " +
-                (d / "s.csv").string() + " --quiet", out), 0) << out;
+                    (d / "s.csv").string() + " --quiet",
+                out),
+            0)
+      << out;
   const auto rows = read_csv(d / "s.csv");
   ASSERT_EQ(rows.size(), 4u);  // header + the user's three steps
   const auto& h = rows[0];
@@ -72,7 +75,10 @@ TEST(StepControl, PastTheBisectionBoundTheRunStopsWithExitTwoSayingWhereAndWhy) 
   std::ofstream(d / "s.yaml") << scene(1, 0);
   std::string out;
   EXPECT_EQ(run("run " + (d / "s.yaml").string() + " -o " + (d / "s.h5").string() + " --csv " +
-                (d / "s.csv").string(), out), 2) << out;
+                    (d / "s.csv").string(),
+                out),
+            2)
+      << out;
   EXPECT_NE(out.find("step 0"), std::string::npos) << out;
   EXPECT_NE(out.find("residual"), std::string::npos) << out;
   EXPECT_EQ(read_csv(d / "s.csv").size(), 1u);  // the header, no step finished

@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "torslip/elastic/influence.hpp"
+#include "torslip/geometry/grid.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/run/run_scene.hpp"
-#include "torslip/elastic/influence.hpp"
-#include "torslip/solvers/paper.hpp"
-#include "torslip/geometry/grid.hpp"
 #include "torslip/solvers/factories.hpp"
+#include "torslip/solvers/paper.hpp"
 #include "torslip/solvers/problem.hpp"
 
 using namespace torslip;
@@ -21,7 +21,9 @@ namespace {
 
 std::string scene_with(const std::string& regions, const std::string& grid = "{n: 20}") {
   return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.12\n"
-         "contact:\n  regions:\n" + regions + "grid: " + grid + "\n"
+         "contact:\n  regions:\n" +
+         regions + "grid: " + grid +
+         "\n"
          "history:\n  control: moment\n  segments:\n    - ramp: {to: 1.0, steps: 1}\n"
          "solver: {method: cone, tolerance: 1.0e-10}\n";
 }
@@ -65,16 +67,19 @@ TEST(Symmetry, FoundOnTheLattice) {
   EXPECT_FALSE(squares->problem->symmetry.fixes_dy());
 
   // Two equal squares on a diagonal: a half turn, no mirror.
-  auto diagonal = build(scene_with(
-      "    - {shape: rectangle, center: [-0.01, -0.005], size: [0.006, 0.006], pressure: {uniform: 100.0e6}}\n"
-      "    - {shape: rectangle, center: [0.01, 0.005], size: [0.006, 0.006], pressure: {uniform: 100.0e6}}\n"));
+  auto diagonal =
+      build(scene_with("    - {shape: rectangle, center: [-0.01, -0.005], size: [0.006, 0.006], pressure: "
+                       "{uniform: 100.0e6}}\n"
+                       "    - {shape: rectangle, center: [0.01, 0.005], size: [0.006, 0.006], pressure: "
+                       "{uniform: 100.0e6}}\n"));
   EXPECT_FALSE(diagonal->problem->symmetry.mirror_y_line);
   EXPECT_FALSE(diagonal->problem->symmetry.mirror_x_line);
   EXPECT_TRUE(diagonal->problem->symmetry.half_turn);
 
   // Three unequal regions: nothing, and nothing is left out.
-  auto none = build(scene_with(two_squares +
-      "    - {shape: circle, center: [0.0, 0.02], radius: 0.003, pressure: {uniform: 50.0e6}}\n"));
+  auto none = build(
+      scene_with(two_squares +
+                 "    - {shape: circle, center: [0.0, 0.02], radius: 0.003, pressure: {uniform: 50.0e6}}\n"));
   EXPECT_FALSE(none->problem->symmetry.mirror_y_line || none->problem->symmetry.mirror_x_line ||
                none->problem->symmetry.half_turn);
   EXPECT_TRUE(none->problem->symmetry.left_out().empty());
@@ -85,13 +90,15 @@ TEST(Symmetry, FoundOnTheLattice) {
 // twist control.
 TEST(Symmetry, ConeSolverCentreLiesOnTheMirrorLine) {
   for (const std::string& regions :
-       {two_squares, std::string("    - {shape: circle, center: [0.0, 0.0], radius: 0.004, pressure: {hertz: {p0: 1.0e9}}}\n")}) {
+       {two_squares,
+        std::string(
+            "    - {shape: circle, center: [0.0, 0.0], radius: 0.004, pressure: {hertz: {p0: 1.0e9}}}\n")}) {
     auto b = build(scene_with(regions));
     const ContactProblem& sym = *b->problem;
     ASSERT_TRUE(sym.symmetry.fixes_dx());
     auto solver = make_cone_solver(sym, SolverConfig{});
-    for (const StepTarget target : {StepTarget{Control::moment, 0.6 * sym.max_moment},
-                                    StepTarget{Control::twist, 2e-3}}) {
+    for (const StepTarget target :
+         {StepTarget{Control::moment, 0.6 * sym.max_moment}, StepTarget{Control::twist, 2e-3}}) {
       ContactState a;
       const StepReport ra = solver->solve(ContactState::unloaded(sym.size()), target, a);
       ASSERT_TRUE(ra.converged) << ra.why;
@@ -147,8 +154,10 @@ TEST(Symmetry, RunLogSaysWhatWasLeftOut) {
     return log.str();
   };
   const std::string squares = log_of(two_squares);
-  EXPECT_NE(squares.find("left out: mirror-symmetric about the line y = centroid y"), std::string::npos) << squares;
-  const std::string none = log_of(two_squares +
-      "    - {shape: circle, center: [0.0, 0.02], radius: 0.003, pressure: {uniform: 50.0e6}}\n");
+  EXPECT_NE(squares.find("left out: mirror-symmetric about the line y = centroid y"), std::string::npos)
+      << squares;
+  const std::string none =
+      log_of(two_squares +
+             "    - {shape: circle, center: [0.0, 0.02], radius: 0.003, pressure: {uniform: 50.0e6}}\n");
   EXPECT_EQ(none.find("symmetric"), std::string::npos) << none;
 }

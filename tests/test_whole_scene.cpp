@@ -12,7 +12,6 @@ using namespace torslip::testing;
 
 namespace {
 
-
 const int kGrids[] = {10, 16, 24};
 
 }  // namespace

@@ -57,8 +57,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     setenv("TORSLIP_THREADS", threads_saved.c_str(), 1);
   else
     unsetenv("TORSLIP_THREADS");
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out << "\nBench wall time " << fixed(wall, 0) << " s; peak resident memory of the process "
       << sig3(peak_rss_kib() / 1024.0) << " MiB.\n";
   return 0;

@@ -9,11 +9,11 @@ namespace torslip::bench {
 struct StepRun {
   bool ok = false;
   int elements = 0, steps = 0, iterations = 0, linear_iterations = 0;
-  double setup = 0.0;      // s, wall: grid, operator (FFTW planning), problem
-  double step_sum = 0.0;   // s, wall, over the steps
+  double setup = 0.0;     // s, wall: grid, operator (FFTW planning), problem
+  double step_sum = 0.0;  // s, wall, over the steps
   double step_max = 0.0;
-  double twist = 0.0;      // at the end
-  double peak_mib = 0.0;   // the child's peak resident memory
+  double twist = 0.0;     // at the end
+  double peak_mib = 0.0;  // the child's peak resident memory
   char why[256] = {};
 };
 

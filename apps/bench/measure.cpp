@@ -68,7 +68,8 @@ std::string fixed(double v, int digits) {
 void write_slope(std::ostream& out, const char* name, const LogLogPoints& pts) {
   out << "\n- " << name << ": ";
   if (auto s = loglog_slope(pts))
-    out << fixed(*s, 2) << " (N = " << fixed(pts.front().first, 0) << " to " << fixed(pts.back().first, 0) << ")";
+    out << fixed(*s, 2) << " (N = " << fixed(pts.front().first, 0) << " to " << fixed(pts.back().first, 0)
+        << ")";
   else
     out << "fewer than two rows";
 }

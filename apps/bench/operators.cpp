@@ -14,8 +14,8 @@ namespace torslip::bench {
 
 namespace {
 
-void run_extra(const BenchOptions& o, const ContactGrid& g, const InfluenceOperator& A,
-               const char* kind, std::vector<Extra>& out) {
+void run_extra(const BenchOptions& o, const ContactGrid& g, const InfluenceOperator& A, const char* kind,
+               std::vector<Extra>& out) {
   for (const BenchRow& row : o.extra) {
     if (row.max_elements > 0 && g.size() > row.max_elements) continue;
     if (A.dense() ? !row.dense : !row.fft) continue;
@@ -37,8 +37,7 @@ void operator_intro(const BenchOptions& o, std::optional<double> load_average, s
          "2N x 2N matrix, 32 N^2 bytes; FFT: kernel spectra, transform buffers, element indices),\n"
          "not measured from the process. FFT transforms on one thread (TORSLIP_THREADS=1; the\n"
          "Threads table below times both). Dense rows up to N = "
-      << o.dense_max << ".\nMachine: " << std::thread::hardware_concurrency()
-      << " hardware threads";
+      << o.dense_max << ".\nMachine: " << std::thread::hardware_concurrency() << " hardware threads";
   if (load_average) out << ", load average " << fixed(*load_average, 1) << " at the start";
   out << ".\n\n";
 }
@@ -120,7 +119,8 @@ void preconditioner_table(const BenchOptions& o, const Compliance& c, std::ostre
          "of A, and by the lattice inverse (the inverse of A's periodic extension on a lattice 8\n"
          "cells larger than the contact, docs/THEORY.md, \"Preconditioner\"), with the thread CPU\n"
          "time of one product of each (transforms on one thread).\n\n"
-         "| N | elements across | CG, diagonal | CG, lattice inverse | A apply (ms) | lattice inverse apply (ms) |\n"
+         "| N | elements across | CG, diagonal | CG, lattice inverse | A apply (ms) | lattice inverse apply "
+         "(ms) |\n"
          "|---:|---:|---:|---:|---:|---:|\n";
   for (int target : o.precond_sizes) {
     const ContactGrid g = bench_circle_grid(target);
@@ -133,8 +133,8 @@ void preconditioner_table(const BenchOptions& o, const Compliance& c, std::ostre
     A.apply(qs, b);
     const int diag = cg_iterations(A, nullptr, b, 1e-6), lat = cg_iterations(A, &L, b, 1e-6);
     const double tl = time_per_call([&] { L.apply(b, z); }, o.repeats, o.min_batch_seconds);
-    out << "| " << g.size() << " | " << g.nx << " | " << diag << " | " << lat << " | " << sig3(1e3 * time_apply(A, o))
-        << " | " << sig3(1e3 * tl) << " |\n";
+    out << "| " << g.size() << " | " << g.nx << " | " << diag << " | " << lat << " | "
+        << sig3(1e3 * time_apply(A, o)) << " | " << sig3(1e3 * tl) << " |\n";
     out.flush();
   }
 }
@@ -143,8 +143,7 @@ void extras_table(const std::vector<Extra>& extras, std::ostream& out) {
   out << "\n### Further measurements\n\n"
       << "| N | operator | measurement | median time (s) |\n|---:|---|---|---:|\n";
   for (const Extra& e : extras)
-    out << "| " << e.N << " | " << e.kind << " | " << e.label << " | " << sig3(e.seconds)
-        << " |\n";
+    out << "| " << e.N << " | " << e.kind << " | " << e.label << " | " << sig3(e.seconds) << " |\n";
 }
 
 void crossover_table(const BenchOptions& o, const Compliance& c, std::ostream& out) {
@@ -163,13 +162,12 @@ void crossover_table(const BenchOptions& o, const Compliance& c, std::ostream& o
     } else if (first_fft_win == 0) {
       first_fft_win = N;
     }
-    out << "| " << N << " | " << sig3(1e3 * td) << " | " << sig3(1e3 * tf) << " | "
-        << fixed(tf / td, 2) << " |\n";
+    out << "| " << N << " | " << sig3(1e3 * td) << " | " << sig3(1e3 * tf) << " | " << fixed(tf / td, 2)
+        << " |\n";
     out.flush();
   }
   out << "\nThe FFT apply is faster from N = "
-      << (first_fft_win > 0 ? std::to_string(first_fft_win) : "(not within the scan)")
-      << " on.\n";
+      << (first_fft_win > 0 ? std::to_string(first_fft_win) : "(not within the scan)") << " on.\n";
 }
 
 // FFTW's threaded transforms against one thread, on the lattices where they could pay; leaves
@@ -185,7 +183,8 @@ void threads_table(const BenchOptions& o, const Compliance& c, std::ostream& out
     double t[2] = {0.0, 0.0};
     int mx = 0, my = 0;
     for (int k = 0; k < 2; ++k) {
-      setenv("TORSLIP_THREADS", k == 0 ? "1" : std::to_string(std::thread::hardware_concurrency()).c_str(), 1);
+      setenv("TORSLIP_THREADS", k == 0 ? "1" : std::to_string(std::thread::hardware_concurrency()).c_str(),
+             1);
       const FftInfluence F(g, c);
       mx = F.fft_nx(), my = F.fft_ny();
       t[k] = time_apply(F, o, wall_seconds);

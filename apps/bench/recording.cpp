@@ -19,14 +19,14 @@ void recording_table(const BenchOptions& o, std::ostream& out) {
   const Eigen::VectorXi state = Eigen::VectorXi::Zero(g.size());
   const std::string dir = std::filesystem::temp_directory_path().string();
   out << "\n### Recording\n\nTime per step of appending to the HDF5 file (and flushing it), " << g.size()
-      << " elements, " << cols.size() << " series, in the system's temporary folder; median of "
-      << o.repeats << " batches:\n\n| what is recorded | time per append (ms) |\n|---|---:|\n";
+      << " elements, " << cols.size() << " series, in the system's temporary folder; median of " << o.repeats
+      << " batches:\n\n| what is recorded | time per append (ms) |\n|---|---:|\n";
   for (const bool fields : {true, false}) {
     const std::string path = dir + "/torslip_bench_record.h5";
     Hdf5Recorder rec(path, cols, g, {fields, fields}, {{"config", std::string(8192, 'x')}});
-    const double t = time_per_call(
-        [&] { rec.append(row, fields ? &traction : nullptr, fields ? &state : nullptr); }, o.repeats,
-        o.min_batch_seconds);
+    const double t =
+        time_per_call([&] { rec.append(row, fields ? &traction : nullptr, fields ? &state : nullptr); },
+                      o.repeats, o.min_batch_seconds);
     rec.close();
     std::filesystem::remove(path);
     out << "| " << (fields ? "series, traction and state fields" : "series only") << " | "

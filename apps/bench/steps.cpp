@@ -15,9 +15,11 @@ namespace {
 // The seed paper's spheres (configs/lubkin.yaml) with the solver and history given.
 std::string sphere_scene(const std::string& grid, const std::string& solver, const std::string& history) {
   return "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
-         "contact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\ngrid: " + grid + "\n"
-         "history:\n  control: moment\n  segments:\n" + history +
-         "solver: " + solver + "\noutput:\n  fields: []\n";
+         "contact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\ngrid: " +
+         grid +
+         "\n"
+         "history:\n  control: moment\n  segments:\n" +
+         history + "solver: " + solver + "\noutput:\n  fields: []\n";
 }
 
 // The columns both step tables open with, "| solver | operator | N | set-up | mean time per step | ",
@@ -55,7 +57,8 @@ void step_intro(std::ostream& out) {
          "off (solver.nested_start: off) start from the previous state; those with the diagonal\n"
          "preconditioner (solver.preconditioner: diagonal) precondition CG by the diagonal of\n"
          "the Newton matrix instead, one operator product per iteration.\n\n"
-         "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | CG iterations | peak memory (MiB) | twist (rad) |\n"
+         "| solver | operator | N | set-up (s) | time per step (s) | Newton iterations | CG iterations | "
+         "peak memory (MiB) | twist (rad) |\n"
          "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
 }
 
@@ -65,7 +68,8 @@ void cycle_table(const BenchOptions& o, std::ostream& out) {
                             std::to_string(o.cycle_steps) + ", shape: sine}\n";
   out << "\n### A moment cycle\n\nOne sine cycle of amplitude 0.4 N*m (0.76 of the largest moment) in "
       << o.cycle_steps << " steps, from the unloaded state:\n\n"
-      << "| solver | operator | N | set-up (s) | mean time per step (s) | longest step (s) | total (s) | Newton iterations | peak memory (MiB) |\n"
+      << "| solver | operator | N | set-up (s) | mean time per step (s) | longest step (s) | total (s) | "
+         "Newton iterations | peak memory (MiB) |\n"
       << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   auto cycle_row = [&](const char* solver, const char* op, const StepRun& r) {
     if (!step_row_start(out, solver, op, r)) return;
@@ -73,8 +77,9 @@ void cycle_table(const BenchOptions& o, std::ostream& out) {
         << sig3(r.peak_mib) << " |\n";
     out.flush();
   };
-  cycle_row("cone", "fft", run_in_child(sphere_scene("{n: " + std::to_string(o.cycle_n) + "}",
-                                                    "{method: cone, operator: fft}", cycle)));
+  cycle_row("cone", "fft",
+            run_in_child(sphere_scene("{n: " + std::to_string(o.cycle_n) + "}",
+                                      "{method: cone, operator: fft}", cycle)));
   cycle_row("axisym", "rings", run_in_child(sphere_scene("{n: 24}", "{method: axisym}", cycle)));
 }
 
@@ -95,10 +100,12 @@ void step_section(const BenchOptions& o, std::ostream& out) {
     const StepRun f = run_in_child(sphere_scene(grid, "{method: cone, operator: fft}", one_step));
     step_row(out, "cone", "fft", f);
     if (std::find(o.step_plain_sizes.begin(), o.step_plain_sizes.end(), target) != o.step_plain_sizes.end()) {
-      step_row(out, "cone, nested start off", "fft",
-               run_in_child(sphere_scene(grid, "{method: cone, operator: fft, nested_start: off}", one_step)));
+      step_row(
+          out, "cone, nested start off", "fft",
+          run_in_child(sphere_scene(grid, "{method: cone, operator: fft, nested_start: off}", one_step)));
       step_row(out, "cone, diagonal preconditioner", "fft",
-               run_in_child(sphere_scene(grid, "{method: cone, operator: fft, preconditioner: diagonal}", one_step)));
+               run_in_child(
+                   sphere_scene(grid, "{method: cone, operator: fft, preconditioner: diagonal}", one_step)));
     }
     if (f.ok) {
       fft_pts.emplace_back(f.elements, f.step_sum);

@@ -9,8 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "torslip/input/solver_choice.hpp"
 #include "torslip/history/history.hpp"
+#include "torslip/input/solver_choice.hpp"
 #include "torslip/reference/scene_reference.hpp"
 
 namespace torslip::study {

@@ -73,7 +73,8 @@ std::vector<RainflowRange> rainflow(const std::vector<double>& x) {
       }
     }
   }
-  for (std::size_t i = 0; i + 1 < stack.size(); ++i) out.push_back(make_range(x, stack[i], stack[i + 1], 0.5));
+  for (std::size_t i = 0; i + 1 < stack.size(); ++i)
+    out.push_back(make_range(x, stack[i], stack[i + 1], 0.5));
   return out;
 }
 
@@ -94,14 +95,16 @@ std::vector<CycleRow> cycle_table(const LoopSeries& s) {
     row.moment_range = std::abs(s.M[c.to] - s.M[c.from]);
     row.moment_mean = 0.5 * (s.M[c.to] + s.M[c.from]);
     row.twist_range = std::abs(s.twist[c.to] - s.twist[c.from]);
-    row.stiffness = row.twist_range > 0.0 ? row.moment_range / row.twist_range
-                                          : std::numeric_limits<double>::quiet_NaN();
+    row.stiffness =
+        row.twist_range > 0.0 ? row.moment_range / row.twist_range : std::numeric_limits<double>::quiet_NaN();
     // A full cycle's loop runs from `from` through `to` and back to the level of `from`.
     const bool closed = c.count == 1.0 && c.close < s.drive.size();
-    const double end_dissipation = closed ? at(s.dissipation, c.close, c.close_fraction) : s.dissipation[c.to];
+    const double end_dissipation =
+        closed ? at(s.dissipation, c.close, c.close_fraction) : s.dissipation[c.to];
     row.energy = end_dissipation - s.dissipation[c.from];
     const std::size_t last = closed ? c.close : c.to;
-    row.min_stick_fraction = *std::min_element(s.stick_fraction.begin() + c.from, s.stick_fraction.begin() + last + 1);
+    row.min_stick_fraction =
+        *std::min_element(s.stick_fraction.begin() + c.from, s.stick_fraction.begin() + last + 1);
     rows.push_back(row);
   }
   return rows;

@@ -124,8 +124,7 @@ DenseInfluence::DenseInfluence(const ContactGrid& grid, const Compliance& c) {
   }
 }
 
-void DenseInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q,
-                           Eigen::Ref<Eigen::VectorXd> u) const {
+void DenseInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> u) const {
   if (q.size() != A_.cols() || u.size() != A_.rows())
     throw std::invalid_argument("DenseInfluence::apply: vector sizes do not match the operator");
   u.noalias() = A_ * q;

@@ -46,8 +46,7 @@ std::size_t FftInfluence::buffer_bytes() const {
   return spectra + buffers + cell_.size() * sizeof(long long);
 }
 
-void FftInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q,
-                         Eigen::Ref<Eigen::VectorXd> u) const {
+void FftInfluence::apply(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> u) const {
   if (q.size() != size() || u.size() != size())
     throw std::invalid_argument("FftInfluence::apply: vector sizes do not match the operator");
   if (cell_.empty()) return;
@@ -59,12 +58,12 @@ std::unique_ptr<InfluenceOperator> make_influence(const ContactGrid& grid, const
   const double N = grid.size();
   if (kind == OperatorKind::automatic) kind = automatic_operator(grid.size());
   if (kind == OperatorKind::fft) return std::make_unique<FftInfluence>(grid, c);
-  const std::string shortfall = memory_shortfall(
-      {.bytes = 32.0 * N * N,  // (2N)² doubles
-       .what = "a dense influence matrix for " + std::to_string(grid.size()) + " elements",
-       .detail = "(32 N^2 bytes)",
-       .advice = "use the FFT operator",
-       .cap = max_dense_bytes});
+  const std::string shortfall =
+      memory_shortfall({.bytes = 32.0 * N * N,  // (2N)² doubles
+                        .what = "a dense influence matrix for " + std::to_string(grid.size()) + " elements",
+                        .detail = "(32 N^2 bytes)",
+                        .advice = "use the FFT operator",
+                        .cap = max_dense_bytes});
   if (!shortfall.empty()) throw std::runtime_error(shortfall);
   return std::make_unique<DenseInfluence>(grid, c);
 }

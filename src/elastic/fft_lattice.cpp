@@ -59,8 +59,10 @@ FftWorkspace::FftWorkspace(int mx_, int my_, int sy_) : mx(mx_), my(my_), sy(sy_
   // Planning may overwrite the buffer (FFTW_MEASURE): it holds nothing yet. Each plan does one
   // component; apply runs it on the second component's array with fftw_execute_dft*, which
   // keeps the alignment (dist is a multiple of 8 doubles).
-  rows_forward = fftw_plan_many_dft_r2c(1, n, sy, buf, nullptr, 1, row, spec, nullptr, 1, crow, kPlannerFlags);
-  rows_inverse = fftw_plan_many_dft_c2r(1, n, sy, spec, nullptr, 1, crow, buf, nullptr, 1, row, kPlannerFlags);
+  rows_forward =
+      fftw_plan_many_dft_r2c(1, n, sy, buf, nullptr, 1, row, spec, nullptr, 1, crow, kPlannerFlags);
+  rows_inverse =
+      fftw_plan_many_dft_c2r(1, n, sy, spec, nullptr, 1, crow, buf, nullptr, 1, row, kPlannerFlags);
   cols_forward = fftw_plan_many_dft(1, m, crow, spec, nullptr, crow, 1, spec, nullptr, crow, 1, FFTW_FORWARD,
                                     kPlannerFlags);
   cols_inverse = fftw_plan_many_dft(1, m, crow, spec, nullptr, crow, 1, spec, nullptr, crow, 1, FFTW_BACKWARD,

@@ -34,7 +34,9 @@ struct FftWorkspace {
   FftWorkspace(const FftWorkspace&) = delete;
   FftWorkspace& operator=(const FftWorkspace&) = delete;
 
-  fftw_complex* spectrum(int component) const { return reinterpret_cast<fftw_complex*>(buf + component * dist); }
+  fftw_complex* spectrum(int component) const {
+    return reinterpret_cast<fftw_complex*>(buf + component * dist);
+  }
   double* real(int component) const { return buf + component * dist; }
   // Forward transform of both components; rows sy.. must hold zeros (all rows: every_row).
   void forward(bool every_row = false) const {

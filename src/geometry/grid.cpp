@@ -56,8 +56,8 @@ struct Element {
 
 // Do regions i and j share area inside the cell? Their parts adding up to more than the cell
 // prove it; otherwise look for a point well inside both on a fine sub-lattice of the cell.
-bool overlap_in_cell(const RegionGeometry& gi, const RegionGeometry& gj, const Part& pi,
-                     const Part& pj, double xc, double yc, double h) {
+bool overlap_in_cell(const RegionGeometry& gi, const RegionGeometry& gj, const Part& pi, const Part& pj,
+                     double xc, double yc, double h) {
   const double tol = 1e-9 * h * h;
   if (pi.area + pj.area > h * h + tol) return true;
   const int m = 64;
@@ -88,9 +88,7 @@ void place_lattice(const Box& all, const GridConfig& grid, ContactGrid& g) {
   const double width = all.xmax - all.xmin, height = all.ymax - all.ymin;
   const double extent = std::max(width, height);
   // Cells across an extent; the slack keeps an exact fit from gaining a cell through rounding.
-  auto cells_across = [](double length, double h) {
-    return std::max(1.0, std::ceil(length / h - 1e-9));
-  };
+  auto cells_across = [](double length, double h) { return std::max(1.0, std::ceil(length / h - 1e-9)); };
   double nx, ny;
   if (grid.h > 0.0) {
     g.h = grid.h;
@@ -113,12 +111,12 @@ void place_lattice(const Box& all, const GridConfig& grid, ContactGrid& g) {
   // A run takes about 1 kB per lattice cell (the grid, the FFT operator and the solver's vectors;
   // docs/PERFORMANCE.md, "The cone solver's cost per load step") plus 80 bytes per cell of the
   // padded (2nx × 2ny) transform lattice.
-  const std::string shortfall = memory_shortfall(
-      {.bytes = nx * ny * 1000.0 + 4.0 * nx * ny * 80.0,
-       .what = "the lattice of " + std::to_string(static_cast<long long>(nx)) + " x " +
-               std::to_string(static_cast<long long>(ny)) + " cells",
-       .detail = "of memory",
-       .advice = "choose a larger h or a smaller n"});
+  const std::string shortfall =
+      memory_shortfall({.bytes = nx * ny * 1000.0 + 4.0 * nx * ny * 80.0,
+                        .what = "the lattice of " + std::to_string(static_cast<long long>(nx)) + " x " +
+                                std::to_string(static_cast<long long>(ny)) + " cells",
+                        .detail = "of memory",
+                        .advice = "choose a larger h or a smaller n"});
   if (!shortfall.empty()) throw InputError(grid.mark, "grid", shortfall);
   g.nx = static_cast<int>(nx);
   g.ny = static_cast<int>(ny);
@@ -151,16 +149,14 @@ std::vector<Part> cell_parts(const std::vector<RegionGeometry>& geo, const Conta
       }
     }
   }
-  std::stable_sort(parts.begin(), parts.end(),
-                   [](const Part& p, const Part& q) { return p.cell < q.cell; });
+  std::stable_sort(parts.begin(), parts.end(), [](const Part& p, const Part& q) { return p.cell < q.cell; });
   return parts;
 }
 
 // One element per cell from the parts (sorted by cell), adding up g.region_area and
 // g.region_load. A cell shared by regions that only touch becomes one element of the region
 // holding the larger part; regions that share area are an input error.
-std::vector<Element> merge_parts(const std::vector<Part>& parts,
-                                 const std::vector<RegionGeometry>& geo,
+std::vector<Element> merge_parts(const std::vector<Part>& parts, const std::vector<RegionGeometry>& geo,
                                  const std::vector<RegionConfig>& regions, ContactGrid& g) {
   const double h = g.h;
   g.region_area.assign(regions.size(), 0.0);
@@ -176,12 +172,11 @@ std::vector<Element> merge_parts(const std::vector<Part>& parts,
     double largest = 0.0;
     for (std::size_t i = s; i < e; ++i) {
       for (std::size_t k = s; k < i; ++k)
-        if (overlap_in_cell(geo[parts[k].region], geo[parts[i].region], parts[k], parts[i], xc,
-                            yc, h)) {
+        if (overlap_in_cell(geo[parts[k].region], geo[parts[i].region], parts[k], parts[i], xc, yc, h)) {
           const int jk = parts[k].region, ji = parts[i].region;
-          throw InputError(regions[ji].mark, region_key(ji),
-                           "the regions contact.regions[" + std::to_string(jk) + "] and " +
-                               region_key(ji) + " overlap");
+          throw InputError(
+              regions[ji].mark, region_key(ji),
+              "the regions contact.regions[" + std::to_string(jk) + "] and " + region_key(ji) + " overlap");
         }
       el.area += parts[i].area;
       el.force += parts[i].force;

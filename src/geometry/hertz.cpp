@@ -7,8 +7,7 @@
 
 namespace torslip {
 
-HertzSolution hertz_spheres(const BodyConfig& b1, const BodyConfig& b2, double R1, double R2,
-                            double P) {
+HertzSolution hertz_spheres(const BodyConfig& b1, const BodyConfig& b2, double R1, double R2, double P) {
   if (!(R1 > 0.0) || !(R2 > 0.0) || !(P > 0.0))
     throw std::invalid_argument("hertz_spheres: radii and load must be positive");
   auto compliance = [](const BodyConfig& b) {

@@ -39,8 +39,8 @@ inline std::vector<Vector2d> rectangle_corners(const RegionConfig& r) {
   const double c = std::cos(r.angle), s = std::sin(r.angle);
   const Vector2d e1(c, s), e2(-s, c);
   const double hx = 0.5 * r.size.x(), hy = 0.5 * r.size.y();
-  return {r.center - hx * e1 - hy * e2, r.center + hx * e1 - hy * e2,
-          r.center + hx * e1 + hy * e2, r.center - hx * e1 + hy * e2};
+  return {r.center - hx * e1 - hy * e2, r.center + hx * e1 - hy * e2, r.center + hx * e1 + hy * e2,
+          r.center - hx * e1 + hy * e2};
 }
 
 inline double signed_area(const std::vector<Vector2d>& v) {
@@ -151,14 +151,12 @@ class RegionGeometry {
         poly_ = rectangle_corners(r);
         break;
       case Shape::polygon:
-        if (r.vertices.size() < 3)
-          throw InputError(r.mark, key, "a polygon needs at least three vertices");
+        if (r.vertices.size() < 3) throw InputError(r.mark, key, "a polygon needs at least three vertices");
         poly_ = r.vertices;
         break;
     }
     if (!poly_.empty()) {
-      if (hertz)
-        throw InputError(r.mark, key, "Hertz pressure needs a circle or an ellipse");
+      if (hertz) throw InputError(r.mark, key, "Hertz pressure needs a circle or an ellipse");
       const double A = signed_area(poly_);
       if (!(std::abs(A) > 0.0)) throw InputError(r.mark, key, "the polygon has no area");
       orientation_ = A > 0.0 ? 1.0 : -1.0;
@@ -186,8 +184,8 @@ class RegionGeometry {
     if (poly_.empty()) {
       // The map to the ellipse's unit disc is affine (rotation, then scaling by 1/a, 1/b), so
       // the cell becomes a parallelogram and areas scale by a b.
-      const std::array<Vector2d, 4> corners = {Vector2d(x1, y1), Vector2d(x2, y1),
-                                               Vector2d(x2, y2), Vector2d(x1, y2)};
+      const std::array<Vector2d, 4> corners = {Vector2d(x1, y1), Vector2d(x2, y1), Vector2d(x2, y2),
+                                               Vector2d(x1, y2)};
       std::array<Vector2d, 4> u;
       for (int i = 0; i < 4; ++i) {
         const Vector2d d = corners[i] - r_.center;
@@ -197,8 +195,8 @@ class RegionGeometry {
       DiscMoments m;
       for (int i = 0; i < 4; ++i) add_edge(u[i], u[(i + 1) % 4], m);
       const double full = (x2 - x1) * (y2 - y1);
-      const bool inside = std::all_of(u.begin(), u.end(),
-                                      [](const Vector2d& v) { return v.squaredNorm() <= 1.0; });
+      const bool inside =
+          std::all_of(u.begin(), u.end(), [](const Vector2d& v) { return v.squaredNorm() <= 1.0; });
       area = inside ? full : std::clamp(a_ * b_ * m.area, 0.0, full);
       force = r_.pressure.kind == PressureConfig::Kind::hertz
                   ? r_.pressure.value * a_ * b_ * std::max(0.0, m.cap)
@@ -266,10 +264,10 @@ class RegionGeometry {
   }
 
   const RegionConfig& r_;
-  double a_ = 0, b_ = 0;                    // circle, ellipse: semi-axes
-  Vector2d e1_{1.0, 0.0}, e2_{0.0, 1.0};    // ellipse: its axes
-  std::vector<Vector2d> poly_;              // rectangle, polygon
-  double orientation_ = 1.0;                // sign of the polygon's shoelace area
+  double a_ = 0, b_ = 0;                  // circle, ellipse: semi-axes
+  Vector2d e1_{1.0, 0.0}, e2_{0.0, 1.0};  // ellipse: its axes
+  std::vector<Vector2d> poly_;            // rectangle, polygon
+  double orientation_ = 1.0;              // sign of the polygon's shoelace area
   Box box_;
   mutable std::vector<Vector2d> scratch_a_, scratch_b_;
 };

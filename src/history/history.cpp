@@ -41,8 +41,7 @@ void expand(const SegmentConfig& s, int segment, double& current, std::vector<Ta
   switch (s.kind) {
     case SegmentConfig::Kind::ramp: {
       const double from = current;
-      for (int k = 1; k < s.steps; ++k)
-        push(from + (s.to - from) * (static_cast<double>(k) / s.steps));
+      for (int k = 1; k < s.steps; ++k) push(from + (s.to - from) * (static_cast<double>(k) / s.steps));
       push(s.to);  // lands exactly
       break;
     }

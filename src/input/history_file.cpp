@@ -66,8 +66,8 @@ double csv_value(const std::string& name, const std::string& line, int lineno, i
     start = comma + 1;
   }
   const std::size_t comma = line.find(',', start);
-  const std::string_view raw = std::string_view(line).substr(
-      start, comma == std::string::npos ? std::string::npos : comma - start);
+  const std::string_view raw =
+      std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
   const std::string_view trimmed = trim(raw);
   const int column = static_cast<int>(start + (raw.empty() ? 0 : trimmed.data() - raw.data())) + 1;
   const std::string_view field = unquoted(trimmed);
@@ -78,8 +78,8 @@ double csv_value(const std::string& name, const std::string& line, int lineno, i
 
 }  // namespace
 
-std::vector<double> read_history_file(const Reader& r, const Node& path_node,
-                                      const std::string& key, const std::string& written) {
+std::vector<double> read_history_file(const Reader& r, const Node& path_node, const std::string& key,
+                                      const std::string& written) {
   fs::path file = written;
   if (file.is_relative()) file = (r.base_dir() / file).lexically_normal();
   const std::string name = file.string();

@@ -23,10 +23,9 @@ bool segments_meet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eig
                    const Eigen::Vector2d& v) {
   const double d1 = cross(u, v, p), d2 = cross(u, v, q);
   const double d3 = cross(p, q, u), d4 = cross(p, q, v);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  return (d1 == 0 && within(u, v, p)) || (d2 == 0 && within(u, v, q)) ||
-         (d3 == 0 && within(p, q, u)) || (d4 == 0 && within(p, q, v));
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && within(u, v, p)) || (d2 == 0 && within(u, v, q)) || (d3 == 0 && within(p, q, u)) ||
+         (d4 == 0 && within(p, q, v));
 }
 
 }  // namespace
@@ -62,12 +61,10 @@ void check_polygon(const Reader& r, const Node& list, const std::string& key,
         const Eigen::Vector2d& a = (j == i + 1) ? p : q;
         const Eigen::Vector2d& b = (j == i + 1) ? w : u;
         if (cross(s, a, b) == 0.0 && (a - s).dot(b - s) > 0.0) {
-          r.fail(list, key,
-                 edge(i) + " and " + edge(j) + " overlap: the polygon must not intersect itself");
+          r.fail(list, key, edge(i) + " and " + edge(j) + " overlap: the polygon must not intersect itself");
         }
       } else if (segments_meet(p, q, u, w)) {
-        r.fail(list, key,
-               edge(i) + " and " + edge(j) + " meet: the polygon must not intersect itself");
+        r.fail(list, key, edge(i) + " and " + edge(j) + " meet: the polygon must not intersect itself");
       }
     }
   }

@@ -28,7 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace input;
 
-
 // ---------------------------------------------------------------------------------------------
 // bodies
 
@@ -44,8 +43,7 @@ BodyConfig read_body(const Reader& r, const Node& n, const std::string& path) {
     if (nearest(n.Scalar(), {"rigid"})) msg += " (did you mean 'rigid'?)";
     r.fail(n, path, msg);
   }
-  if (!n.IsMap())
-    r.fail(n, path, "expected {E: ..., nu: ...} or the word 'rigid', got " + describe(n));
+  if (!n.IsMap()) r.fail(n, path, "expected {E: ..., nu: ...} or the word 'rigid', got " + describe(n));
   const Map m(r, n, path, {"E", "nu"});
   b.E = m.positive("E");
   const Node nu = m.require("nu");
@@ -94,9 +92,9 @@ PressureConfig read_pressure(const Reader& r, const Node& n, const std::string& 
 
 RegionConfig read_region(const Reader& r, const Node& n, const std::string& path) {
   const std::vector<std::string> shapes = {"circle", "ellipse", "rectangle", "polygon"};
-  const Map m(r, n, path,
-              {"shape", "center", "radius", "semi_axes", "size", "angle", "vertices", "pressure",
-               "friction"});
+  const Map m(
+      r, n, path,
+      {"shape", "center", "radius", "semi_axes", "size", "angle", "vertices", "pressure", "friction"});
   RegionConfig g;
   g.mark = r.mark(n);
   const std::size_t s = r.word(m.require("shape"), m.path("shape"), "shape", shapes);
@@ -104,10 +102,8 @@ RegionConfig read_region(const Reader& r, const Node& n, const std::string& path
   const std::string& name = shapes[s];
 
   // The geometric keys each shape takes; the first one is required.
-  static const std::vector<std::vector<std::string>> geometry = {{"radius", "center"},
-                                                                 {"semi_axes", "center", "angle"},
-                                                                 {"size", "center", "angle"},
-                                                                 {"vertices"}};
+  static const std::vector<std::vector<std::string>> geometry = {
+      {"radius", "center"}, {"semi_axes", "center", "angle"}, {"size", "center", "angle"}, {"vertices"}};
   const auto& own = geometry[s];
   for (std::size_t i = 0; i < m.size(); ++i) {
     const std::string& k = m.key_at(i);
@@ -130,8 +126,7 @@ RegionConfig read_region(const Reader& r, const Node& n, const std::string& path
       const Node node = m.require(key);
       const Eigen::Vector2d v = r.pair(node, m.path(key));
       for (int i = 0; i < 2; ++i) {
-        if (!(v[i] > 0.0))
-          r.fail(node[i], item(m.path(key), i), "must be > 0, got " + node[i].Scalar());
+        if (!(v[i] > 0.0)) r.fail(node[i], item(m.path(key), i), "must be > 0, got " + node[i].Scalar());
       }
       (g.shape == Shape::ellipse ? g.semi_axes : g.size) = v;
       break;
@@ -141,11 +136,9 @@ RegionConfig read_region(const Reader& r, const Node& n, const std::string& path
       const std::string key = m.path("vertices");
       r.sequence(list, key, "vertices [x, y]");
       if (list.size() < 3) {
-        r.fail(list, key,
-               "a polygon needs at least 3 vertices, got " + std::to_string(list.size()));
+        r.fail(list, key, "a polygon needs at least 3 vertices, got " + std::to_string(list.size()));
       }
-      for (std::size_t i = 0; i < list.size(); ++i)
-        g.vertices.push_back(r.pair(list[i], item(key, i)));
+      for (std::size_t i = 0; i < list.size(); ++i) g.vertices.push_back(r.pair(list[i], item(key, i)));
       check_polygon(r, list, key, g.vertices);
       break;
     }
@@ -203,8 +196,7 @@ void read_cycle(const Reader& r, const Node& body, const std::string& bp, Segmen
         r.word(*m.get("shape"), m.path("shape"), "wave shape", {"sine", "triangle"}));
   }
   // A triangle needs its two peaks and two zero crossings sampled at least once.
-  s.steps_per_cycle =
-      m.integer("steps_per_cycle", s.shape == SegmentConfig::Wave::triangle ? 4 : 2);
+  s.steps_per_cycle = m.integer("steps_per_cycle", s.shape == SegmentConfig::Wave::triangle ? 4 : 2);
   s.growth = m.has("growth") ? m.positive("growth") : 1.0;
   const double last = std::abs(s.amplitude) * std::pow(s.growth, s.cycles - 1);
   if (!std::isfinite(last)) {
@@ -234,8 +226,7 @@ void read_segment_body(const Reader& r, const Node& body, const std::string& bp,
       const Map m(r, body, bp, {"values"});
       const std::string key = m.path("values");
       const Node list = r.sequence(m.require("values"), key, "numbers");
-      for (std::size_t i = 0; i < list.size(); ++i)
-        s.values.push_back(r.number(list[i], item(key, i)));
+      for (std::size_t i = 0; i < list.size(); ++i) s.values.push_back(r.number(list[i], item(key, i)));
       break;
     }
     case SegmentConfig::Kind::file: {
@@ -259,8 +250,7 @@ SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& pa
   const std::vector<std::string> kinds = {"ramp", "hold", "cycle", "table", "file", "repeat"};
   if (!n.IsMap()) {
     r.fail(n, path,
-           "expected a map with one key, the segment's kind (" + join(kinds) + "), got " +
-               describe(n));
+           "expected a map with one key, the segment's kind (" + join(kinds) + "), got " + describe(n));
   }
   const Map e(r, n, path, kinds, "segment kind");
   if (e.size() == 0) r.fail(n, path, "empty segment; give one of " + join(kinds));
@@ -274,8 +264,7 @@ SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& pa
   const std::string& kind = e.key_at(0);
   const Node body = e.require(kind);
   const std::string bp = e.path(kind);
-  s.kind =
-      static_cast<SegmentConfig::Kind>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin());
+  s.kind = static_cast<SegmentConfig::Kind>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin());
   read_segment_body(r, body, bp, s);
   return s;
 }
@@ -283,8 +272,7 @@ SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& pa
 std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key) {
   const Node list = r.sequence(n, key, "segments");
   std::vector<SegmentConfig> out;
-  for (std::size_t i = 0; i < list.size(); ++i)
-    out.push_back(read_segment(r, list[i], item(key, i)));
+  for (std::size_t i = 0; i < list.size(); ++i) out.push_back(read_segment(r, list[i], item(key, i)));
   return out;
 }
 
@@ -311,16 +299,15 @@ double count_steps(const SegmentConfig& s) {
 void read_history(const Reader& r, const Node& n, HistoryConfig& history) {
   const Map m(r, n, "history", {"control", "segments"});
   history.mark = r.mark(n);
-  history.control = static_cast<Control>(
-      r.word(m.require("control"), m.path("control"), "control", {"moment", "twist"}));
+  history.control =
+      static_cast<Control>(r.word(m.require("control"), m.path("control"), "control", {"moment", "twist"}));
   const Node list = m.require("segments");
   history.segments = read_segments(r, list, m.path("segments"));
   double total = 0.0;
   for (const auto& s : history.segments) total += count_steps(s);
   if (total > static_cast<double>(max_history_steps)) {
     std::ostringstream msg;
-    msg << "the history expands to " << total << " steps; at most " << max_history_steps
-        << " are accepted";
+    msg << "the history expands to " << total << " steps; at most " << max_history_steps << " are accepted";
     r.fail(list, m.path("segments"), msg.str());
   }
 }
@@ -330,11 +317,13 @@ void read_history(const Reader& r, const Node& n, HistoryConfig& history) {
 
 void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
   const Map m(r, n, "solver",
-              {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings", "nested_start", "preconditioner"});
+              {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings", "nested_start",
+               "preconditioner"});
   solver.mark = r.mark(n);
   if (m.has("method")) {
-    solver.method = static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",
-                                               std::vector<std::string>(method_words.begin(), method_words.end())));
+    solver.method =
+        static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",
+                                   std::vector<std::string>(method_words.begin(), method_words.end())));
     solver.method_mark = r.mark(*m.get("method"));
   }
   if (m.has("operator")) {
@@ -343,10 +332,11 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
     solver.operator_mark = r.mark(*m.get("operator"));
   }
   if (m.has("preconditioner"))
-    solver.lattice_preconditioner =
-        r.word(*m.get("preconditioner"), m.path("preconditioner"), "preconditioner", {"auto", "diagonal"}) == 0;
+    solver.lattice_preconditioner = r.word(*m.get("preconditioner"), m.path("preconditioner"),
+                                           "preconditioner", {"auto", "diagonal"}) == 0;
   if (m.has("nested_start"))
-    solver.nested_start = r.word(*m.get("nested_start"), m.path("nested_start"), "nested_start", {"auto", "off"}) == 0;
+    solver.nested_start =
+        r.word(*m.get("nested_start"), m.path("nested_start"), "nested_start", {"auto", "off"}) == 0;
   if (m.has("rings")) {
     solver.rings = m.integer("rings", 2, max_rings);
     solver.rings_mark = r.mark(*m.get("rings"));
@@ -376,8 +366,7 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
     const Node list = *m.get("fields");
     const std::string key = m.path("fields");
     output.fields_mark = r.mark(list);
-    if (!list.IsSequence())
-      r.fail(list, key, "expected a list of traction, state, got " + describe(list));
+    if (!list.IsSequence()) r.fail(list, key, "expected a list of traction, state, got " + describe(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (r.word(list[i], item(key, i), "field", {"traction", "state"}) == 0)
         output.traction = true;
@@ -401,8 +390,7 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
 
 SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   if (root.IsNull()) throw InputError(Mark{r.file(), 1, 1}, "", "the scene file is empty");
-  const Map m(r, root, "",
-              {"title", "bodies", "friction", "contact", "grid", "history", "solver", "output"});
+  const Map m(r, root, "", {"title", "bodies", "friction", "contact", "grid", "history", "solver", "output"});
   // Required sections first, so that a missing one is reported before any detail.
   for (const char* key : {"bodies", "contact", "grid", "history"}) m.require(key);
 
@@ -441,16 +429,17 @@ struct DocumentCounter final : YAML::EventHandler {
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  }
   void OnMapEnd() override {}
 };
 
 }  // namespace
 
-SceneConfig parse_scene(const std::string& text, const std::string& name,
-                        const std::string& base_dir) {
+SceneConfig parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
   const Reader r(name, base_dir.empty() ? fs::path(".") : fs::path(base_dir));
   // The first document with YAML::Load, and a second one looked for by at most two parser calls:
   // yaml-cpp 0.7's LoadAll never ends on some malformed input (a leading ',').
@@ -464,8 +453,7 @@ SceneConfig parse_scene(const std::string& text, const std::string& name,
       throw InputError(Mark{name, counter.start.line + 1, counter.start.column + 1}, "",
                        "the scene file holds more than one YAML document");
   } catch (const YAML::Exception& e) {
-    const Mark mark =
-        e.mark.is_null() ? Mark{name, 0, 0} : Mark{name, e.mark.line + 1, e.mark.column + 1};
+    const Mark mark = e.mark.is_null() ? Mark{name, 0, 0} : Mark{name, e.mark.line + 1, e.mark.column + 1};
     throw InputError(mark, "", "malformed YAML: " + e.msg);
   }
   SceneConfig scene;
@@ -476,8 +464,7 @@ SceneConfig parse_scene(const std::string& text, const std::string& name,
 
 SceneConfig load_scene(const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw InputError(Mark{path, 0, 0}, "", "the scene file does not exist");
+  if (!fs::exists(path, ec)) throw InputError(Mark{path, 0, 0}, "", "the scene file does not exist");
   if (fs::is_directory(path, ec))
     throw InputError(Mark{path, 0, 0}, "", "this is a folder, not a scene file");
   std::ifstream in(path, std::ios::binary);

@@ -17,16 +17,17 @@ std::string axisymmetric_contact_obstacle(const SceneConfig& scene) {
 Method resolved_method(const SceneConfig& scene) {
   const SolverConfig& s = scene.solver;
   if (s.rings > max_rings)  // the scene file refuses it; a study's --grids may ask for it
-    throw InputError(s.rings_mark, "solver.rings",
-                     "must be between 2 and " + std::to_string(max_rings) + ", got " + std::to_string(s.rings));
+    throw InputError(
+        s.rings_mark, "solver.rings",
+        "must be between 2 and " + std::to_string(max_rings) + ", got " + std::to_string(s.rings));
   const bool fields = scene.output.traction || scene.output.state;
   const std::string contact = axisymmetric_contact_obstacle(scene);
   if (s.method == Method::axisym) {
     if (!contact.empty())
       throw InputError(s.method_mark, "solver.method",
                        "axisym solves one circle with an axisymmetric pressure in rings (contact.hertz, or a "
-                       "single circle region with uniform or Hertz pressure), but " + contact +
-                           "; use method: cone (or auto) for this contact");
+                       "single circle region with uniform or Hertz pressure), but " +
+                           contact + "; use method: cone (or auto) for this contact");
     if (s.operator_kind != OperatorKind::automatic)
       throw InputError(s.operator_mark, "solver.operator",
                        "method axisym has no influence operator to choose (the rings have their own "
@@ -37,17 +38,18 @@ Method resolved_method(const SceneConfig& scene) {
   std::string why_not;  // why auto keeps the 2D grid
   if (m == Method::automatic) {
     why_not = !contact.empty() ? contact
-              : fields          ? std::string("it asks for fields in output.fields")
+              : fields         ? std::string("it asks for fields in output.fields")
               : s.operator_kind != OperatorKind::automatic ? std::string("it sets solver.operator")
-                                                             : std::string();
+                                                           : std::string();
     m = why_not.empty() ? Method::axisym : Method::cone;
   }
   if (m != Method::axisym && s.rings > 0)
-    throw InputError(s.rings_mark, "solver.rings",
-                     "rings apply to the axisymmetric ring path, which this scene does not take (" +
-                         (why_not.empty() ? "solver.method is " + std::string(method_words[static_cast<int>(m)])
-                                          : why_not) +
-                         "); leave rings out, or see solver.method: axisym in docs/SCENE.md");
+    throw InputError(
+        s.rings_mark, "solver.rings",
+        "rings apply to the axisymmetric ring path, which this scene does not take (" +
+            (why_not.empty() ? "solver.method is " + std::string(method_words[static_cast<int>(m)])
+                             : why_not) +
+            "); leave rings out, or see solver.method: axisym in docs/SCENE.md");
   return m;
 }
 

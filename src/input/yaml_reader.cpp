@@ -25,8 +25,8 @@ std::size_t edit_distance(const std::string& a0, const std::string& b0) {
   for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min(
-          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      d[i][j] =
+          std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
@@ -40,9 +40,7 @@ std::string child(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-std::string item(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+std::string item(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string join(const std::vector<std::string>& words) {
   std::string s;
@@ -137,12 +135,10 @@ double Reader::number(const Node& n, const std::string& key) const {
   if (!n.IsScalar()) fail(n, key, "expected a number, got " + describe(n));
   // A quoted scalar (tag "!") or one tagged !!str is text, even if it looks like a number.
   const std::string& tag = n.Tag();
-  const bool numeric_tag =
-      tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
+  const bool numeric_tag = tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
   const auto v = numeric_tag ? parse_number(n.Scalar()) : std::nullopt;
   if (!v) {
-    fail(n, key,
-         "expected a number, got " + std::string(numeric_tag ? "" : "the text ") + describe(n));
+    fail(n, key, "expected a number, got " + std::string(numeric_tag ? "" : "the text ") + describe(n));
   }
   return *v;
 }
@@ -160,8 +156,7 @@ int Reader::integer(const Node& n, const std::string& key, int lo, int hi) const
     const bool open = hi == std::numeric_limits<int>::max();
     if (open && v > hi) fail(n, key, "is too large: " + n.Scalar());
     const std::string range =
-        open ? ">= " + std::to_string(lo)
-             : "between " + std::to_string(lo) + " and " + std::to_string(hi);
+        open ? ">= " + std::to_string(lo) : "between " + std::to_string(lo) + " and " + std::to_string(hi);
     fail(n, key, "must be " + range + ", got " + n.Scalar());
   }
   return static_cast<int>(v);
@@ -199,8 +194,7 @@ Map::Map(const Reader& r, const Node& node, std::string path, std::vector<std::s
          const std::string& noun)
     : r_(r), node_(node), path_(std::move(path)) {
   if (!node.IsMap()) {
-    r.fail(node, path_,
-           "expected a map with keys among " + join(known) + ", got " + describe(node));
+    r.fail(node, path_, "expected a map with keys among " + join(known) + ", got " + describe(node));
   }
   for (auto it = node.begin(); it != node.end(); ++it) {
     // Copies: the iterator hands out a temporary pair of handles.

@@ -46,8 +46,7 @@ void append_double(std::string& out, double v) {
     return;
   }
   std::array<char, 32> buf{};
-  const auto r =
-      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
   out.append(buf.data(), r.ptr);
 }
 
@@ -93,8 +92,7 @@ void CsvRecorder::append(const std::vector<double>& row) {
   }
   m.line += '\n';
   // One write and a flush per line: a killed run keeps every line finished before the kill.
-  if (std::fwrite(m.line.data(), 1, m.line.size(), m.file) != m.line.size() ||
-      std::fflush(m.file) != 0)
+  if (std::fwrite(m.line.data(), 1, m.line.size(), m.file) != m.line.size() || std::fflush(m.file) != 0)
     m.io_error("writing a row");
 }
 

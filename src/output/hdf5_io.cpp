@@ -55,20 +55,19 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
   if (exists > 0) check(H5Adelete(obj, name.c_str()), path, what);
   Handle type = utf8_string_type(path);
   Handle space = check(H5Screate(H5S_SCALAR), H5Sclose, path, what);
-  Handle attr = check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                                 H5P_DEFAULT),
+  Handle attr = check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
                       H5Aclose, path, what);
   const char* text = value.c_str();
   check(H5Awrite(attr.get(), type.get(), &text), path, what);
 }
 
-void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type,
-                  const void* data, hsize_t n, const std::string& units, const std::string& path) {
+void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+                  hsize_t n, const std::string& units, const std::string& path) {
   const std::string what = "dataset /grid/" + name;
   Handle space = check(H5Screate_simple(1, &n, nullptr), H5Sclose, path, what);
-  Handle ds = check(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
-                    H5Dclose, path, what);
+  Handle ds =
+      check(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            H5Dclose, path, what);
   if (n > 0) check(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, what);
   if (!units.empty()) write_string_attribute(ds.get(), "units", units, path);
 }
@@ -85,8 +84,7 @@ Series create_extendible(hid_t group, const std::string& group_path, const std::
     maxdims.push_back(d);
     chunk.push_back(d);
   }
-  Handle space =
-      check(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, path, what);
+  Handle space = check(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, path, what);
   Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path, what);
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), path, what);
   if (fill) check(H5Pset_fill_value(dcpl.get(), mem_type, fill), path, what);
@@ -97,8 +95,7 @@ Series create_extendible(hid_t group, const std::string& group_path, const std::
     check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level)), path, what);
   }
   Series s;
-  s.ds = check(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
-                          H5P_DEFAULT),
+  s.ds = check(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                H5Dclose, path, what);
   s.mem_type = mem_type;
   s.name = full;
@@ -119,12 +116,10 @@ void append_row(const Series& s, hsize_t steps, const void* data, const std::str
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = steps - 1;
   count[0] = 1;
-  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                            count.data(), nullptr),
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
         path, what);
   Handle mem_space = check(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, path, what);
-  check(H5Dwrite(s.ds.get(), s.mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
-        path, what);
+  check(H5Dwrite(s.ds.get(), s.mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data), path, what);
 }
 
 }  // namespace torslip::h5

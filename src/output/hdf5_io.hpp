@@ -59,22 +59,21 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
 
 // A scalar numeric attribute (replaced where it exists, whatever its type was).
 template <typename T>
-void write_scalar_attribute(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
-                            T value, const std::string& path) {
+void write_scalar_attribute(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, T value,
+                            const std::string& path) {
   const std::string what = "attribute '" + name + "'";
   const htri_t exists = H5Aexists(obj, name.c_str());
   if (exists < 0) fail(path, what);
   if (exists > 0) check(H5Adelete(obj, name.c_str()), path, what);
   Handle space = check(H5Screate(H5S_SCALAR), H5Sclose, path, what);
-  Handle attr = check(
-      H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-      path, what);
+  Handle attr = check(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      H5Aclose, path, what);
   check(H5Awrite(attr.get(), mem_type, &value), path, what);
 }
 
 // A fixed-size 1-D dataset of /grid written whole, with a "units" attribute unless units is empty.
-void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type,
-                  const void* data, hsize_t n, const std::string& units, const std::string& path);
+void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+                  hsize_t n, const std::string& units, const std::string& path);
 
 // An extendible dataset whose first dimension counts the steps.
 struct Series {

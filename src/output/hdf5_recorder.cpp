@@ -49,9 +49,8 @@ class DeferStopSignals {
 void check_grid(const std::string& path, const ContactGrid& grid, FieldsRequest fields) {
   const auto sized = [&](Eigen::Index size, const char* what) {
     if (size != grid.x.size())
-      throw std::runtime_error("cannot write " + path + ": grid " + what + " has " +
-                               std::to_string(size) + " entries for " +
-                               std::to_string(grid.size()) + " elements");
+      throw std::runtime_error("cannot write " + path + ": grid " + what + " has " + std::to_string(size) +
+                               " entries for " + std::to_string(grid.size()) + " elements");
   };
   sized(grid.y.size(), "y");
   sized(grid.area.size(), "area");
@@ -110,34 +109,30 @@ struct Hdf5Recorder::Impl {
 
 // /series: one extendible dataset per column; 256 steps per chunk (2 KB).
 void Hdf5Recorder::Impl::create_series() {
-  series_group = check(H5Gcreate2(file.get(), "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                       H5Gclose, path, "group /series");
+  series_group = check(H5Gcreate2(file.get(), "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                       path, "group /series");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Column& c : columns) {
     if (c.integer)
-      series.push_back(create_extendible(series_group.get(), "/series", c.name,
-                                         H5T_STD_I64LE, H5T_NATIVE_INT64, {}, 256, nullptr,
-                                         c.units, path));
+      series.push_back(create_extendible(series_group.get(), "/series", c.name, H5T_STD_I64LE,
+                                         H5T_NATIVE_INT64, {}, 256, nullptr, c.units, path));
     else  // NaN fill: an entry that was never written cannot pass for a value
-      series.push_back(create_extendible(series_group.get(), "/series", c.name,
-                                         H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, 256, &nan,
-                                         c.units, path));
+      series.push_back(create_extendible(series_group.get(), "/series", c.name, H5T_IEEE_F64LE,
+                                         H5T_NATIVE_DOUBLE, {}, 256, &nan, c.units, path));
   }
 }
 
 // /grid: the elements, fixed size.
 void Hdf5Recorder::Impl::write_grid(const ContactGrid& grid) {
   const auto n = static_cast<hsize_t>(elements);
-  grid_group = check(H5Gcreate2(file.get(), "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Gclose, path, "group /grid");
+  grid_group = check(H5Gcreate2(file.get(), "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,
+                     "group /grid");
   const hid_t g = grid_group.get();
   write_vector(g, "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.x.data(), n, "m", path);
   write_vector(g, "y", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.y.data(), n, "m", path);
   write_vector(g, "area", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.area.data(), n, "m^2", path);
-  write_vector(g, "pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.pressure.data(), n, "Pa",
-               path);
-  write_vector(g, "friction", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.friction.data(), n, "1",
-               path);
+  write_vector(g, "pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.pressure.data(), n, "Pa", path);
+  write_vector(g, "friction", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, grid.friction.data(), n, "1", path);
   write_vector(g, "region", H5T_STD_I32LE, H5T_NATIVE_INT, grid.region.data(), n, "", path);
   // Optional extras, written when the grid carries them.
   if (grid.P.size() == grid.x.size())
@@ -162,9 +157,8 @@ void Hdf5Recorder::Impl::create_fields() {
   if (!fields.traction && !fields.state) return;
   const auto n = static_cast<hsize_t>(elements);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  fields_group =
-      check(H5Gcreate2(file.get(), "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-            path, "group /fields");
+  fields_group = check(H5Gcreate2(file.get(), "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                       path, "group /fields");
   if (fields.traction)
     traction = create_extendible(fields_group.get(), "/fields", "traction", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                                  {n, 2}, 1, &nan, "Pa", path, fields.compression);
@@ -176,8 +170,8 @@ void Hdf5Recorder::Impl::create_fields() {
   }
 }
 
-Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns,
-                           const ContactGrid& grid, FieldsRequest fields,
+Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
+                           FieldsRequest fields,
                            const std::vector<std::pair<std::string, std::string>>& attributes)
     : impl_(std::make_unique<Impl>()) {
   // Errors become exceptions carrying the stack's text; nothing is printed to stderr.
@@ -189,8 +183,7 @@ Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns,
   m.elements = grid.size();
   check_grid(path, grid, fields);
   m.file = create_file(path);
-  for (const auto& [name, value] : attributes)
-    write_string_attribute(m.file.get(), name, value, path);
+  for (const auto& [name, value] : attributes) write_string_attribute(m.file.get(), name, value, path);
   m.create_series();
   m.write_grid(grid);
   m.create_fields();
@@ -218,17 +211,16 @@ void Hdf5Recorder::append(const std::vector<double>& row, const Eigen::VectorXd*
     if (m.columns[i].integer) ints[i] = to_int64(row[i], m.path, m.columns[i].name);
   const Eigen::Index n = m.elements;
   if (m.fields.traction && (!traction || traction->size() != 2 * n))
-    throw std::runtime_error("cannot write " + m.path + ": traction needs " +
-                             std::to_string(2 * n) + " values");
-  if (m.fields.state && (!state || state->size() != n))
-    throw std::runtime_error("cannot write " + m.path + ": state needs " + std::to_string(n) +
+    throw std::runtime_error("cannot write " + m.path + ": traction needs " + std::to_string(2 * n) +
                              " values");
+  if (m.fields.state && (!state || state->size() != n))
+    throw std::runtime_error("cannot write " + m.path + ": state needs " + std::to_string(n) + " values");
 
   const DeferStopSignals defer;
   const hsize_t steps = m.steps + 1;
   for (std::size_t i = 0; i < row.size(); ++i)
-    append_row(m.series[i], steps,
-               m.columns[i].integer ? static_cast<const void*>(&ints[i]) : &row[i], m.path);
+    append_row(m.series[i], steps, m.columns[i].integer ? static_cast<const void*>(&ints[i]) : &row[i],
+               m.path);
   if (m.fields.traction) append_row(m.traction, steps, traction->data(), m.path);
   if (m.fields.state) {
     for (Eigen::Index k = 0; k < n; ++k)

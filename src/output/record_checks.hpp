@@ -17,8 +17,8 @@ inline void make_parent(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (ec)
-    throw std::runtime_error("cannot write " + path + ": cannot create folder " +
-                             parent.string() + ": " + ec.message());
+    throw std::runtime_error("cannot write " + path + ": cannot create folder " + parent.string() + ": " +
+                             ec.message());
 }
 
 // Integer columns hold counts; a value that is not a finite integer in int64 range is a bug

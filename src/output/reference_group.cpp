@@ -19,8 +19,8 @@ namespace {
 // closed form's cost (tens of microseconds a point) would grow past that of the run itself.
 constexpr int curve_points_per_step = 8;
 constexpr std::size_t curve_points_max = 8000;
-constexpr int traction_radii = 600;       // r from 0 to a
-constexpr int cycle_points = 200;         // per half of the dissipation curve
+constexpr int traction_radii = 600;  // r from 0 to a
+constexpr int cycle_points = 200;    // per half of the dissipation curve
 
 // One HDF5 identifier, closed with its H5?close when it goes out of scope.
 struct Id {
@@ -44,9 +44,11 @@ hid_t check(hid_t id, const std::string& path, const std::string& what) {
   return id;
 }
 
-void write_scalar(hid_t obj, const std::string& name, hid_t type, const void* value, const std::string& path) {
+void write_scalar(hid_t obj, const std::string& name, hid_t type, const void* value,
+                  const std::string& path) {
   const Id space(check(H5Screate(H5S_SCALAR), path, name), H5Sclose);
-  const Id attr(check(H5Acreate2(obj, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT), path, name), H5Aclose);
+  const Id attr(check(H5Acreate2(obj, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT), path, name),
+                H5Aclose);
   if (H5Awrite(attr.id, type, value) < 0) fail(path, name);
 }
 
@@ -72,16 +74,19 @@ void write_series(hid_t group, const std::string& name, const std::vector<double
                   const std::string& path) {
   const hsize_t n = v.size();
   const Id space(check(H5Screate_simple(1, &n, nullptr), path, name), H5Sclose);
-  const Id set(check(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                     path, name),
-               H5Dclose);
-  if (n > 0 && H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) fail(path, name);
+  const Id set(
+      check(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            path, name),
+      H5Dclose);
+  if (n > 0 && H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail(path, name);
   write_text(set.id, "units", units, path);
 }
 
 // Steps the file holds: the length of /series/step (0 without it).
 std::size_t recorded_steps(hid_t file) {
-  if (H5Lexists(file, "/series", H5P_DEFAULT) <= 0 || H5Lexists(file, "/series/step", H5P_DEFAULT) <= 0) return 0;
+  if (H5Lexists(file, "/series", H5P_DEFAULT) <= 0 || H5Lexists(file, "/series/step", H5P_DEFAULT) <= 0)
+    return 0;
   const Id set(H5Dopen2(file, "/series/step", H5P_DEFAULT), H5Dclose);
   if (set.id < 0) return 0;
   const Id space(H5Dget_space(set.id), H5Sclose);
@@ -102,12 +107,13 @@ std::vector<double> linspace(double lo, double hi, int n) {
 
 // The history from the unloaded state with each step cut in equal pieces.
 std::vector<double> refined(const std::vector<double>& values) {
-  const int pieces = static_cast<int>(
-      std::clamp<std::size_t>(curve_points_max / std::max<std::size_t>(values.size(), 1), 1, curve_points_per_step));
+  const int pieces = static_cast<int>(std::clamp<std::size_t>(
+      curve_points_max / std::max<std::size_t>(values.size(), 1), 1, curve_points_per_step));
   std::vector<double> out = {0.0};
   double last = 0.0;
   for (double x : values) {
-    for (int k = 1; k <= pieces; ++k) out.push_back(k == pieces ? x : last + (x - last) * (double(k) / pieces));
+    for (int k = 1; k <= pieces; ++k)
+      out.push_back(k == pieces ? x : last + (x - last) * (double(k) / pieces));
     last = x;
   }
   return out;
@@ -131,7 +137,8 @@ bool usable(const SceneReference& r) {
   return true;
 }
 
-void write_attributes(hid_t g, const SceneReference& ref, const ReferencePath& steps, const std::string& path) {
+void write_attributes(hid_t g, const SceneReference& ref, const ReferencePath& steps,
+                      const std::string& path) {
   write_text(g, "name", ref.name, path);
   write_flag(g, "hertz", ref.hertz, path);
   write_number(g, "a", ref.a, path);
@@ -157,7 +164,8 @@ void write_curve(hid_t g, const SceneReference& ref, Control control, const std:
 void write_cycle(hid_t g, const SceneReference& ref, const std::string& path) {
   const std::vector<double> c = cycle_stick_radii(ref.a);
   std::vector<double> amplitude, energy;
-  for (double ci : c) amplitude.push_back(ref.moment_at_stick_radius(ci)), energy.push_back(ref.cycle_dissipation(ci));
+  for (double ci : c)
+    amplitude.push_back(ref.moment_at_stick_radius(ci)), energy.push_back(ref.cycle_dissipation(ci));
   const Id yg(check(H5Gcreate2(g, "cycle", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "cycle"), H5Gclose);
   write_series(yg.id, "stick_radius", c, "m", path);
   write_series(yg.id, "amplitude", amplitude, "N*m", path);
@@ -169,7 +177,8 @@ void write_traction(hid_t g, const SceneReference& ref, Control control, const s
   const std::vector<double> r = linspace(0.0, ref.a, traction_radii);
   std::vector<double> bound;
   for (double ri : r) bound.push_back(ref.f * ref.pressure(ri));
-  const Id tg(check(H5Gcreate2(g, "traction", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "traction"), H5Gclose);
+  const Id tg(check(H5Gcreate2(g, "traction", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "traction"),
+              H5Gclose);
   write_series(tg.id, "r", r, "m", path);
   write_series(tg.id, "tau", reference_traction(ref, control, values, r), "Pa", path);
   write_series(tg.id, "friction_bound", bound, "Pa", path);
@@ -177,7 +186,8 @@ void write_traction(hid_t g, const SceneReference& ref, Control control, const s
 
 }  // namespace
 
-void write_reference_group(const std::string& path, const SceneConfig& scene, const std::vector<Target>& targets) {
+void write_reference_group(const std::string& path, const SceneConfig& scene,
+                           const std::vector<Target>& targets) {
   const std::optional<SceneReference> ref = contact_reference(scene);
   if (!ref || !usable(*ref)) return;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -187,8 +197,9 @@ void write_reference_group(const std::string& path, const SceneConfig& scene, co
   for (std::size_t i = 0; i < n; ++i) values.push_back(targets[i].value);
   const Control control = scene.history.control;
   const ReferencePath steps = reference_path(*ref, control, values);
-  const Id g(check(H5Gcreate2(file.id, "/reference", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "the group"),
-             H5Gclose);
+  const Id g(
+      check(H5Gcreate2(file.id, "/reference", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "the group"),
+      H5Gclose);
   write_attributes(g.id, *ref, steps, path);
   write_series(g.id, "M", steps.M, "N*m", path);
   write_series(g.id, "twist", steps.twist, "rad", path);

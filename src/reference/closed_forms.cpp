@@ -43,9 +43,9 @@ double carlson_rd(double x, double y, double z) {
   constexpr double c1 = 3.0 / 14.0, c2 = 1.0 / 6.0, c3 = 9.0 / 22.0, c4 = 3.0 / 26.0;
   constexpr double c5 = 0.25 * c3, c6 = 1.5 * c4;
   const double ea = dx * dy, eb = dz * dz, ec = ea - eb, ed = ea - 6.0 * eb, ee = ed + ec + ec;
-  return 3.0 * sum + fac * (1.0 + ed * (-c1 + c5 * ed - c6 * dz * ee) +
-                            dz * (c2 * ee + dz * (-c3 * ec + dz * c4 * ea))) /
-                         (ave * std::sqrt(ave));
+  return 3.0 * sum +
+         fac * (1.0 + ed * (-c1 + c5 * ed - c6 * dz * ee) + dz * (c2 * ee + dz * (-c3 * ec + dz * c4 * ea))) /
+             (ave * std::sqrt(ave));
 }
 
 // K(k) − E(k) from the parameter m = k² and the complementary parameter m1 = 1 − m, both passed so
@@ -71,8 +71,12 @@ double hertz_peak_pressure(double P, double a) { return 3.0 * P / (2.0 * pi * a 
 double lubkin_moment_gap(double t, double f, double P, double a) {
   if (t <= 0.0) return 0.0;
   t = std::min(t, a);
-  const double J = integrate([a](double d) { const double s = a - d; return s * s * edge_ellint_2(d, a); },
-                             0.0, t);
+  const double J = integrate(
+      [a](double d) {
+        const double s = a - d;
+        return s * s * edge_ellint_2(d, a);
+      },
+      0.0, t);
   return 8.0 / 3.0 * f * hertz_peak_pressure(P, a) * J;
 }
 
@@ -90,7 +94,10 @@ double increasing_root(G&& g, DG&& dg, double target, double u_max, double u0) {
   for (int it = 0; it < 200; ++it) {
     const double r = g(u) - target;
     if (r == 0.0) return u;
-    if (r < 0.0) lo = u; else hi = u;
+    if (r < 0.0)
+      lo = u;
+    else
+      hi = u;
     const double slope = dg(u);
     double next = slope > 0.0 ? u - r / slope : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -118,8 +125,7 @@ StickState lubkin_stick_state(double M, double f, double P, double a) {
   const double t_small = m / (2.0 * f * P);
   const double c_large = std::cbrt((m_max - m) / (8.0 / 9.0 * f * p0));
   const double t0 = std::max(t_small, a - c_large);
-  const double t = increasing_root([&](double u) { return lubkin_moment_gap(u, f, P, a); }, slope, m, a,
-                                   t0);
+  const double t = increasing_root([&](double u) { return lubkin_moment_gap(u, f, P, a); }, slope, m, a, t0);
   return {a - t, t};
 }
 
@@ -144,10 +150,13 @@ double uniform_stick_angle(double M, double f, double P, double a) {
   if (m == 0.0) return 0.0;
   if (m >= m_max) return pi / 2.0;
   const double p = P / (pi * a * a), scale = 8.0 * f * p * a * a * a / 3.0;
-  auto slope = [&](double phi) { const double c = std::cos(phi); return scale * c * c; };
+  auto slope = [&](double phi) {
+    const double c = std::cos(phi);
+    return scale * c * c;
+  };
   // Concave in φ with slope `scale` at 0: the linear guess lies below the root.
-  return increasing_root([&](double phi) { return uniform_moment_angle(phi, f, P, a); }, slope, m,
-                         pi / 2.0, m / scale);
+  return increasing_root([&](double phi) { return uniform_moment_angle(phi, f, P, a); }, slope, m, pi / 2.0,
+                         m / scale);
 }
 
 double signed_value(double magnitude, double M) { return M < 0.0 ? -magnitude : magnitude; }
@@ -238,7 +247,8 @@ double lubkin_cycle_dissipation(double c, double f, double P, double a, double G
   const double area = integrate(
       [&](double d) {
         const double s = a - d;
-        return lubkin_twist_gap(d, f, P, a, G) * (8.0 / 3.0 * f * hertz_peak_pressure(P, a) * s * s * edge_ellint_2(d, a));
+        return lubkin_twist_gap(d, f, P, a, G) *
+               (8.0 / 3.0 * f * hertz_peak_pressure(P, a) * s * s * edge_ellint_2(d, a));
       },
       0.0, t, 1e-14);
   return 4.0 * M * gamma - 8.0 * area;
@@ -305,15 +315,17 @@ double uniform_cycle_dissipation(double c, double f, double P, double a, double 
   const double p = P / (pi * a * a), scale = 8.0 * f * p * a * a * a / 3.0;
   const double M = uniform_moment_angle(phi, f, P, a), gamma = f * p / (2.0 * G) * std::atanh(std::sin(phi));
   const double area = integrate(
-      [&](double psi) { const double k = std::cos(psi); return f * p / (2.0 * G) * std::atanh(std::sin(psi)) * scale * k * k; },
+      [&](double psi) {
+        const double k = std::cos(psi);
+        return f * p / (2.0 * G) * std::atanh(std::sin(psi)) * scale * k * k;
+      },
       0.0, phi, 1e-14);
   return 4.0 * M * gamma - 8.0 * area;
 }
 
 // ---- Masing / Jäger ----
 
-double masing_branch(const std::function<double(double)>& virgin, double M_r, double gamma_r,
-                     double M) {
+double masing_branch(const std::function<double(double)>& virgin, double M_r, double gamma_r, double M) {
   // γ_v is odd, so γ_r + 2 γ_v((M − M_r)/2) covers both directions of travel.
   return gamma_r + 2.0 * virgin(0.5 * (M - M_r));
 }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "torslip/reference/closed_forms.hpp"
 #include "torslip/geometry/hertz.hpp"
+#include "torslip/reference/closed_forms.hpp"
 
 namespace torslip {
 
@@ -25,7 +25,9 @@ void set_lubkin(SceneReference& ref) {
   ref.virgin_twist = [=](double M) { return reference::lubkin_twist(M, f, P, a, G); };
   ref.virgin_moment = [=](double g) { return reference::lubkin_moment_at_twist(g, f, P, a, G); };
   ref.stick_radius = [=](double M) { return reference::lubkin_stick_radius(std::abs(M), f, P, a); };
-  ref.stick_radius_at_twist = [=](double g) { return reference::lubkin_stick_radius_at_twist(g, f, P, a, G); };
+  ref.stick_radius_at_twist = [=](double g) {
+    return reference::lubkin_stick_radius_at_twist(g, f, P, a, G);
+  };
   ref.moment_at_stick_radius = [=](double c) { return reference::lubkin_moment(c, f, P, a); };
   ref.cycle_dissipation = [=](double c) { return reference::lubkin_cycle_dissipation(c, f, P, a, G); };
   ref.pressure = [=](double r) { return std::abs(r) < a ? p0 * std::sqrt((a - r) * (a + r)) / a : 0.0; };
@@ -39,7 +41,9 @@ void set_uniform(SceneReference& ref) {
   ref.virgin_twist = [=](double M) { return reference::uniform_twist(M, f, P, a, G); };
   ref.virgin_moment = [=](double g) { return reference::uniform_moment_at_twist(g, f, P, a, G); };
   ref.stick_radius = [=](double M) { return reference::uniform_stick_radius(std::abs(M), f, P, a); };
-  ref.stick_radius_at_twist = [=](double g) { return reference::uniform_stick_radius_at_twist(g, f, P, a, G); };
+  ref.stick_radius_at_twist = [=](double g) {
+    return reference::uniform_stick_radius_at_twist(g, f, P, a, G);
+  };
   ref.moment_at_stick_radius = [=](double c) { return reference::uniform_moment(c, f, P, a); };
   ref.cycle_dissipation = [=](double c) { return reference::uniform_cycle_dissipation(c, f, P, a, G); };
   ref.pressure = [=](double r) { return std::abs(r) <= a ? p : 0.0; };
@@ -78,12 +82,17 @@ std::optional<SceneReference> contact_reference(const SceneConfig& scene) {
     ref.centre = r.center;
     ref.hertz = r.pressure.kind == PressureConfig::Kind::hertz;
     ref.P = ref.hertz ? 2.0 / 3.0 * M_PI * ref.a * ref.a * ref.p0 : M_PI * ref.a * ref.a * ref.p0;
-    if (r.friction) ref.f = *r.friction;
-    else if (scene.friction) ref.f = *scene.friction;
-    else return std::nullopt;
+    if (r.friction)
+      ref.f = *r.friction;
+    else if (scene.friction)
+      ref.f = *scene.friction;
+    else
+      return std::nullopt;
   }
-  if (ref.hertz) set_lubkin(ref);
-  else set_uniform(ref);
+  if (ref.hertz)
+    set_lubkin(ref);
+  else
+    set_uniform(ref);
   return ref;
 }
 
@@ -119,8 +128,8 @@ ReferencePath reference_path(const SceneReference& ref, Control control, const s
 
 // τ = sign(x_1) τ_v(|x_1|) + Σ 2 sign(x_{i+1} − x_i) τ_v(|x_{i+1} − x_i|/2) over the remembered
 // turning points x_1 … and the last value, τ_v the virgin traction of that moment (or twist).
-std::vector<double> reference_traction(const SceneReference& ref, Control control, const std::vector<double>& values,
-                                       const std::vector<double>& radii) {
+std::vector<double> reference_traction(const SceneReference& ref, Control control,
+                                       const std::vector<double>& values, const std::vector<double>& radii) {
   const bool moment = control == Control::moment;
   reference::MasingMemory memory(moment ? ref.virgin_twist : ref.virgin_moment);
   for (double x : values) memory.twist(x);
@@ -129,7 +138,8 @@ std::vector<double> reference_traction(const SceneReference& ref, Control contro
   std::vector<double> tau(radii.size(), 0.0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double span = i == 0 ? points[0] : points[i] - points[i - 1];
-    const double u = i == 0 ? std::abs(span) : 0.5 * std::abs(span), k = (i == 0 ? 1.0 : 2.0) * (span < 0 ? -1.0 : 1.0);
+    const double u = i == 0 ? std::abs(span) : 0.5 * std::abs(span),
+                 k = (i == 0 ? 1.0 : 2.0) * (span < 0 ? -1.0 : 1.0);
     if (!(u > 0.0)) continue;
     const double c = moment ? ref.stick_radius(u) : ref.stick_radius_at_twist(u);
     for (std::size_t j = 0; j < radii.size(); ++j) tau[j] += k * virgin_traction(ref, radii[j], c);

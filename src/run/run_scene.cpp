@@ -38,13 +38,18 @@ std::string output_path(const std::string& option, const std::string& from_scene
 // The series of both files, one value per step (docs/OUTPUT.md); gross_slip under twist control
 // only, last so that the other columns keep their places.
 std::vector<Column> series_columns(int n_regions, Control control) {
-  std::vector<Column> columns = {
-      {"step", true, "1"},         {"segment", true, "1"},   {"M", false, "N*m"},
-      {"twist", false, "rad"},     {"dx", false, "m"},       {"dy", false, "m"},
-      {"xc", false, "m"},          {"yc", false, "m"},       {"xc_step", false, "m"},
-      {"yc_step", false, "m"},     {"stick_fraction", false, "1"}};
-  for (int r = 0; r < n_regions; ++r)
-    columns.push_back({"stick_fraction_" + std::to_string(r), false, "1"});
+  std::vector<Column> columns = {{"step", true, "1"},
+                                 {"segment", true, "1"},
+                                 {"M", false, "N*m"},
+                                 {"twist", false, "rad"},
+                                 {"dx", false, "m"},
+                                 {"dy", false, "m"},
+                                 {"xc", false, "m"},
+                                 {"yc", false, "m"},
+                                 {"xc_step", false, "m"},
+                                 {"yc_step", false, "m"},
+                                 {"stick_fraction", false, "1"}};
+  for (int r = 0; r < n_regions; ++r) columns.push_back({"stick_fraction_" + std::to_string(r), false, "1"});
   columns.push_back({"dissipation", false, "J"});
   columns.push_back({"iterations", true, "1"});
   columns.push_back({"substeps", true, "1"});
@@ -75,24 +80,25 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
 // The HDF5 file's text attributes on "/": the scene, the program and how this run solved it
 // (the numbers are written by write_number_attributes). The status stays `running` until the
 // run ends, so a file whose writer was killed says so.
-Attributes run_attributes(const SceneConfig& scene, const Simulation& sim, const std::vector<std::string>& left_out) {
+Attributes run_attributes(const SceneConfig& scene, const Simulation& sim,
+                          const std::vector<std::string>& left_out) {
   const bool axisym = sim.method() == Method::axisym;
   Attributes attrs = {
       {"config", scene.text},
       {"version", TORSLIP_VERSION},
       {"solver", sim.solver().name()},
       {"operator", sim.operator_name()},
-      {"formulation", sim.solver().incremental()
-                          ? "incremental: each step starts from the previous state"
-                          : "total: each step solved from scratch for its target"},
+      {"formulation", sim.solver().incremental() ? "incremental: each step starts from the previous state"
+                                                 : "total: each step solved from scratch for its target"},
       {"units", "SI: m, N, Pa, rad, N*m, J, s"},
       {"title", scene.title},
       {"control", scene.history.control == Control::moment ? "moment" : "twist"},
-      {"geometry", axisym ? "axisymmetric rings: element i is ring i, /grid/r_inner <= r <= /grid/r_outer about "
-                            "the circle's centre (/grid attributes x0, y0); /grid/x - x0 is its moment radius "
-                            "(2/3)(r_outer^3 - r_inner^3)/(r_outer^2 - r_inner^2), /grid/y = y0, and its force is "
-                            "circumferential (the y component)"
-                          : "square elements of side h on one lattice: /grid/x, /grid/y are their centres"}};
+      {"geometry",
+       axisym ? "axisymmetric rings: element i is ring i, /grid/r_inner <= r <= /grid/r_outer about "
+                "the circle's centre (/grid attributes x0, y0); /grid/x - x0 is its moment radius "
+                "(2/3)(r_outer^3 - r_inner^3)/(r_outer^2 - r_inner^2), /grid/y = y0, and its force is "
+                "circumferential (the y component)"
+              : "square elements of side h on one lattice: /grid/x, /grid/y are their centres"}};
   std::string left_out_text;
   for (const std::string& l : left_out) left_out_text += (left_out_text.empty() ? "" : "; ") + l;
   attrs.push_back({"left_out", left_out_text.empty() ? "nothing" : left_out_text});
@@ -199,8 +205,16 @@ class StepRecorder {
         stick_area[grid_.region[k]] += grid_.area[k];
         stick_total += grid_.area[k];
       }
-    std::vector<double> row = {double(d.index), double(d.target.segment), state.M, state.motion.twist,
-                               state.motion.dx, state.motion.dy, xc, yc, xs, ys,
+    std::vector<double> row = {double(d.index),
+                               double(d.target.segment),
+                               state.M,
+                               state.motion.twist,
+                               state.motion.dx,
+                               state.motion.dy,
+                               xc,
+                               yc,
+                               xs,
+                               ys,
                                stick_total / total_area_};
     for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / grid_.region_area[r]);
     row.insert(row.end(), {d.dissipation, double(d.iterations), double(d.substeps), d.residual, d.wall_time});
@@ -296,9 +310,9 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
         return rec;
       },
       opt.hdf5_path.empty() && !scene.output.file.empty(), scene.output.file_mark, "output.file");
-  std::unique_ptr<CsvRecorder> csv_rec = open_output([&] { return std::make_unique<CsvRecorder>(csv, columns); },
-                                                     opt.csv_path.empty() && !scene.output.csv.empty(),
-                                                     scene.output.csv_mark, "output.csv");
+  std::unique_ptr<CsvRecorder> csv_rec =
+      open_output([&] { return std::make_unique<CsvRecorder>(csv, columns); },
+                  opt.csv_path.empty() && !scene.output.csv.empty(), scene.output.csv_mark, "output.csv");
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
   RunReport report(scene, opt, log, sim.targets().size());

@@ -9,23 +9,23 @@
 #include <memory>
 #include <sstream>
 
-#include "torslip/solvers/axisym.hpp"
 #include "torslip/common/memory.hpp"
-#include "torslip/input/solver_choice.hpp"
 #include "torslip/elastic/influence.hpp"
-#include "torslip/history/history.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/input/solver_choice.hpp"
+#include "torslip/reference/scene_reference.hpp"
+#include "torslip/solvers/axisym.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
-#include "torslip/reference/scene_reference.hpp"
 
 namespace torslip {
 
 namespace {
 
 bool finite_state(const ContactState& s) {
-  return s.F.allFinite() && s.s.allFinite() && std::isfinite(s.motion.twist) &&
-         std::isfinite(s.motion.dx) && std::isfinite(s.motion.dy);
+  return s.F.allFinite() && s.s.allFinite() && std::isfinite(s.motion.twist) && std::isfinite(s.motion.dx) &&
+         std::isfinite(s.motion.dy);
 }
 
 // The solve of one recorded step, split in halves (recursively, at most max_bisections deep)
@@ -111,7 +111,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
 
 // One circle in rings: no 2D grid, operator or ContactProblem (the scene's `grid` is not used).
 void Simulation::set_up_rings(const Compliance& compliance) {
-  rings_ = std::make_unique<Rings>(build_rings(scene_, scene_.solver.rings > 0 ? scene_.solver.rings : default_rings));
+  rings_ = std::make_unique<Rings>(
+      build_rings(scene_, scene_.solver.rings > 0 ? scene_.solver.rings : default_rings));
   grid_ = ring_grid(*rings_);
   // Torsion depends on G alone: c = Σ 1/G_i = Σ (1 − ν_i)/G_i + Σ ν_i/G_i.
   ring_problem_ = std::make_unique<RingProblem>(*rings_, compliance.a + compliance.b);
@@ -120,9 +121,10 @@ void Simulation::set_up_rings(const Compliance& compliance) {
   gross_slip_centre_ = rings_->centre;
   if (!ring_problem_->C.allFinite() || !ring_problem_->bound.allFinite() || !std::isfinite(max_moment_) ||
       !std::isfinite(ring_problem_->rho_mean) || !(ring_problem_->rho_mean > 0.0))
-    throw SolverError("at set-up, before step 0: the rings' friction bounds, largest moment or influence "
-                      "coefficients are not finite numbers (non-finite: the load, moduli or sizes overflow double "
-                      "precision)");
+    throw SolverError(
+        "at set-up, before step 0: the rings' friction bounds, largest moment or influence "
+        "coefficients are not finite numbers (non-finite: the load, moduli or sizes overflow double "
+        "precision)");
 }
 
 // The 2D grid, its influence operator and the contact problem on them.
@@ -143,8 +145,9 @@ void Simulation::set_up_grid(const Compliance& compliance) {
   // say so before any step, and never print or store the non-finite values.
   if (!problem_->g.allFinite() || !std::isfinite(problem_->max_moment) || !std::isfinite(problem_->rho) ||
       !std::isfinite(problem_->radius))
-    throw SolverError("at set-up, before step 0: the scene's friction bounds, largest moment or element "
-                      "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
+    throw SolverError(
+        "at set-up, before step 0: the scene's friction bounds, largest moment or element "
+        "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
 }
 
 // The step solver on the 2D grid's problem, and the histories a total formulation cannot follow.
@@ -152,9 +155,15 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
   switch (method_) {
     case Method::automatic:
     case Method::axisym:  // resolved by the constructor
-    case Method::cone: solver_ = make_cone_solver(*problem_, scene_.solver, &compliance); break;
-    case Method::paper_lp: solver_ = make_paper_lp_solver(*problem_, scene_.solver); break;
-    case Method::paper_nlp: solver_ = make_paper_nlp_solver(*problem_, scene_.solver); break;
+    case Method::cone:
+      solver_ = make_cone_solver(*problem_, scene_.solver, &compliance);
+      break;
+    case Method::paper_lp:
+      solver_ = make_paper_lp_solver(*problem_, scene_.solver);
+      break;
+    case Method::paper_nlp:
+      solver_ = make_paper_nlp_solver(*problem_, scene_.solver);
+      break;
   }
   if (solver_->incremental()) return;
   // A total formulation has no memory: it is right only where the load never turns back.
@@ -166,9 +175,10 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
   for (const Target& t : targets_) values.push_back(t.value);
   if (!monotonic(values))
     throw InputError(scene_.history.mark, "history.segments",
-                     name + " solves each step from scratch (a total formulation, without memory), so "
-                     "the history must never unload or change sign; the incremental cone solver "
-                     "follows unloading and cycles");
+                     name +
+                         " solves each step from scratch (a total formulation, without memory), so "
+                         "the history must never unload or change sign; the incremental cone solver "
+                         "follows unloading and cycles");
 }
 
 RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,

@@ -13,8 +13,8 @@ namespace {
 
 // Weighted Fermat–Weber point: c minimising Σ g_k |x_k − c| (Weiszfeld's iteration with the
 // Vardi–Zhang step at a data point, so a minimum that sits on an element centre is reached).
-Eigen::Vector2d fermat_weber(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-                             const Eigen::VectorXd& w, Eigen::Vector2d c, double length) {
+Eigen::Vector2d fermat_weber(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& w,
+                             Eigen::Vector2d c, double length) {
   const int n = static_cast<int>(x.size());
   for (int it = 0; it < 5000; ++it) {
     Eigen::Vector2d num = Eigen::Vector2d::Zero(), grad = Eigen::Vector2d::Zero();
@@ -81,14 +81,15 @@ std::string ContactSymmetry::left_out() const {
     return "symmetric under a half turn about the load centroid: the centre of rotation is the centroid, "
            "the translation is not searched for";
   if (mirror_y_line)
-    return "mirror-symmetric about the line y = centroid y: the centre of rotation is searched along that line only";
+    return "mirror-symmetric about the line y = centroid y: the centre of rotation is searched along that "
+           "line only";
   if (mirror_x_line)
-    return "mirror-symmetric about the line x = centroid x: the centre of rotation is searched along that line only";
+    return "mirror-symmetric about the line x = centroid x: the centre of rotation is searched along that "
+           "line only";
   return "";
 }
 
-ContactProblem::ContactProblem(const ContactGrid& grid_, const InfluenceOperator& A_)
-    : grid(grid_), A(A_) {
+ContactProblem::ContactProblem(const ContactGrid& grid_, const InfluenceOperator& A_) : grid(grid_), A(A_) {
   const int n = grid.size();
   g = grid.friction.cwiseProduct(grid.P);
   const double G = g.sum();
@@ -129,9 +130,8 @@ std::string Residual::parts() const {
 
 double Residual::max() const { return std::max(std::max(cone, complementarity), std::max(force, moment)); }
 
-Residual contact_residual(const ContactProblem& p, const Eigen::VectorXd& F_old,
-                          const Eigen::VectorXd& F, const RigidMotion& w,
-                          const StepTarget& target, const RigidMotion& motion_old,
+Residual contact_residual(const ContactProblem& p, const Eigen::VectorXd& F_old, const Eigen::VectorXd& F,
+                          const RigidMotion& w, const StepTarget& target, const RigidMotion& motion_old,
                           Eigen::VectorXd* slip_out) {
   const int n = p.size();
   const auto& x = p.grid.x;
@@ -161,8 +161,10 @@ Residual contact_residual(const ContactProblem& p, const Eigen::VectorXd& F_old,
     lever += gk * std::hypot(x[k] - p.centroid.x(), y[k] - p.centroid.y());
   }
   r.force = std::hypot(Fx, Fy) / p.g.sum();
-  if (target.control == Control::moment) r.moment = std::abs(Mz - target.value) / lever;
-  else r.moment = std::abs(motion_old.twist + w.twist - target.value) * p.radius * p.rho / g_mean;
+  if (target.control == Control::moment)
+    r.moment = std::abs(Mz - target.value) / lever;
+  else
+    r.moment = std::abs(motion_old.twist + w.twist - target.value) * p.radius * p.rho / g_mean;
   if (!std::isfinite(r.cone + r.complementarity + r.force + r.moment))
     r.cone = std::numeric_limits<double>::infinity();
   if (slip_out) *slip_out = std::move(s);

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "torslip/input/scene.hpp"
 #include "torslip/errors.hpp"
 #include "torslip/history/history.hpp"
+#include "torslip/input/scene.hpp"
 
 namespace {
 
@@ -18,11 +18,19 @@ double steps_of(const std::vector<torslip::SegmentConfig>& segments) {
   for (const auto& s : segments) {
     switch (s.kind) {
       case Kind::ramp:
-      case Kind::hold: n += s.steps; break;
-      case Kind::cycle: n += static_cast<double>(s.cycles) * s.steps_per_cycle; break;
+      case Kind::hold:
+        n += s.steps;
+        break;
+      case Kind::cycle:
+        n += static_cast<double>(s.cycles) * s.steps_per_cycle;
+        break;
       case Kind::table:
-      case Kind::file: n += static_cast<double>(s.values.size()); break;
-      case Kind::repeat: n += s.times * steps_of(s.segments); break;
+      case Kind::file:
+        n += static_cast<double>(s.values.size());
+        break;
+      case Kind::repeat:
+        n += s.times * steps_of(s.segments);
+        break;
     }
   }
   return n;

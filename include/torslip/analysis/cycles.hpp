@@ -30,19 +30,19 @@ std::vector<RainflowRange> rainflow(const std::vector<double>& x);
 
 // The series a cycle table is made from, one entry per sample (the unloaded start included).
 struct LoopSeries {
-  std::vector<double> drive;          // the counted channel: M under moment control, else twist
-  std::vector<double> M, twist;       // N·m, rad
-  std::vector<double> dissipation;    // cumulative, J
+  std::vector<double> drive;        // the counted channel: M under moment control, else twist
+  std::vector<double> M, twist;     // N·m, rad
+  std::vector<double> dissipation;  // cumulative, J
   std::vector<double> stick_fraction;
 };
 
 struct CycleRow {
-  RainflowRange cycle;          // in the drive channel
-  double moment_range = 0.0;    // N·m, between the cycle's two turning points
-  double moment_mean = 0.0;     // N·m
-  double twist_range = 0.0;     // rad
-  double energy = 0.0;          // J dissipated over the cycle (full: the closed loop; half: the branch)
-  double stiffness = 0.0;       // secant torsional stiffness ΔM/Δtwist, N·m/rad (NaN where Δtwist = 0)
+  RainflowRange cycle;        // in the drive channel
+  double moment_range = 0.0;  // N·m, between the cycle's two turning points
+  double moment_mean = 0.0;   // N·m
+  double twist_range = 0.0;   // rad
+  double energy = 0.0;        // J dissipated over the cycle (full: the closed loop; half: the branch)
+  double stiffness = 0.0;     // secant torsional stiffness ΔM/Δtwist, N·m/rad (NaN where Δtwist = 0)
   double min_stick_fraction = 0.0;  // smallest stick fraction reached over the cycle
 };
 

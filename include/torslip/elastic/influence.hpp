@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "torslip/elastic/operator_kind.hpp"
-#include "torslip/input/scene.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/input/scene.hpp"
 
 namespace torslip {
 
@@ -80,21 +80,20 @@ class FftInfluence final : public InfluenceOperator {
   FftInfluence& operator=(const FftInfluence&) = delete;
 
   int size() const override { return 2 * static_cast<int>(cell_.size()); }
-  void apply(const Eigen::Ref<const Eigen::VectorXd>& q,
-             Eigen::Ref<Eigen::VectorXd> u) const override;
+  void apply(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> u) const override;
   Eigen::Matrix2d self_block(int k) const override;
   // No assembled matrix: nullptr (the default).
 
   int fft_nx() const { return mx_; }  // padded transform lattice
   int threads() const;                // FFTW threads of its transforms
   int fft_ny() const { return my_; }
-  std::size_t buffer_bytes() const;   // kernel spectra + transform buffers + element indices
+  std::size_t buffer_bytes() const;  // kernel spectra + transform buffers + element indices
 
  private:
   int mx_ = 0, my_ = 0;
   Eigen::Matrix2d self_ = Eigen::Matrix2d::Zero();
-  std::vector<long long> cell_;          // element k's index in a padded transform array
-  std::vector<double> kxx_, kxy_, kyy_;  // real kernel spectra (even/odd kernel), scaled 1/(Mx My)
+  std::vector<long long> cell_;                 // element k's index in a padded transform array
+  std::vector<double> kxx_, kxy_, kyy_;         // real kernel spectra (even/odd kernel), scaled 1/(Mx My)
   mutable std::unique_ptr<FftWorkspace> work_;  // written by apply()
 };
 

@@ -17,13 +17,13 @@ struct ContactGrid {
   int nx = 0, ny = 0;         // lattice size (cells of the bounding lattice)
   double x0 = 0.0, y0 = 0.0;  // centre of lattice cell (0, 0), m
   // One entry per contact element (lattice cells with a positive normal force):
-  Eigen::VectorXi ix, iy;       // lattice indices: x_k = x0 + ix*h, y_k = y0 + iy*h
-  Eigen::VectorXd x, y;         // element centres, m
-  Eigen::VectorXd area;         // area of the element's part inside its region, m²
-  Eigen::VectorXd P;            // normal force, N (pressure integrated over that part)
-  Eigen::VectorXd pressure;     // P / area, Pa
-  Eigen::VectorXd friction;     // Coulomb coefficient f_k
-  Eigen::VectorXi region;       // index into the regions
+  Eigen::VectorXi ix, iy;    // lattice indices: x_k = x0 + ix*h, y_k = y0 + iy*h
+  Eigen::VectorXd x, y;      // element centres, m
+  Eigen::VectorXd area;      // area of the element's part inside its region, m²
+  Eigen::VectorXd P;         // normal force, N (pressure integrated over that part)
+  Eigen::VectorXd pressure;  // P / area, Pa
+  Eigen::VectorXd friction;  // Coulomb coefficient f_k
+  Eigen::VectorXi region;    // index into the regions
   // Rings of the axisymmetric path only (torslip/solvers/axisym.hpp), else empty: inner and
   // outer radius of each ring about the circle's centre (x0, y0), m.
   Eigen::VectorXd r_inner, r_outer;

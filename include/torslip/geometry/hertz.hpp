@@ -14,7 +14,6 @@ struct HertzSolution {
 
 // The contact circle of the two bodies under load P. Throws std::invalid_argument for a radius
 // or load that is not positive, a modulus that is not positive, or two rigid bodies.
-HertzSolution hertz_spheres(const BodyConfig& b1, const BodyConfig& b2, double R1, double R2,
-                            double P);
+HertzSolution hertz_spheres(const BodyConfig& b1, const BodyConfig& b2, double R1, double R2, double P);
 
 }  // namespace torslip

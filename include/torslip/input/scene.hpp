@@ -96,8 +96,8 @@ struct HistoryConfig {
 
 enum class Method { automatic, cone, paper_lp, paper_nlp, axisym };
 // The words of solver.method, in the order of enum Method.
-inline constexpr std::array<const char*, 5> method_words = {"auto", "cone", "paper-lp",
-                                                            "paper-nlp", "axisym"};
+inline constexpr std::array<const char*, 5> method_words = {"auto", "cone", "paper-lp", "paper-nlp",
+                                                            "axisym"};
 
 // Rings across the radius on the axisymmetric path when `solver.rings` is left out: enough that
 // the twist of the Lubkin ramp stays within 0.05 % of Lubkin's at every step (the test
@@ -110,12 +110,12 @@ inline constexpr int max_rings = 4096;
 struct SolverConfig {
   Method method = Method::automatic;
   OperatorKind operator_kind = OperatorKind::automatic;  // key `operator`
-  double tolerance = 1.0e-10;  // largest relative violation of the contact conditions accepted
-  int max_iterations = 100;    // per (sub-)step
-  int max_bisections = 10;     // a failing step is split at most this many times (2^10 sub-steps)
-  int rings = 0;               // rings across the radius on the axisymmetric path; 0: default_rings
+  double tolerance = 1.0e-10;          // largest relative violation of the contact conditions accepted
+  int max_iterations = 100;            // per (sub-)step
+  int max_bisections = 10;             // a failing step is split at most this many times (2^10 sub-steps)
+  int rings = 0;                       // rings across the radius on the axisymmetric path; 0: default_rings
   bool lattice_preconditioner = true;  // key preconditioner (auto | diagonal): cone's CG with FFT products
-  bool nested_start = true;    // key nested_start (auto | off): cone starts large FFT steps from a coarser grid
+  bool nested_start = true;  // key nested_start (auto | off): cone starts large FFT steps from a coarser grid
   Mark mark;
   Mark method_mark, operator_mark, rings_mark;  // where those keys' values are (line 0 when left out)
 };
@@ -125,17 +125,17 @@ struct SolverConfig {
 inline constexpr int default_compression = 4;
 
 struct OutputConfig {
-  std::string file;  // HDF5, may be empty (no HDF5 output)
-  std::string csv;   // may be empty (no CSV output)
-  bool traction = false;  // /fields/traction
-  bool state = false;     // /fields/state
+  std::string file;                       // HDF5, may be empty (no HDF5 output)
+  std::string csv;                        // may be empty (no CSV output)
+  bool traction = false;                  // /fields/traction
+  bool state = false;                     // /fields/state
   int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };
 
 struct SceneConfig {
-  std::string path;    // the scene file as given (for messages and to resolve relative paths)
-  std::string text;    // the whole file, stored in the output's `config` attribute
+  std::string path;  // the scene file as given (for messages and to resolve relative paths)
+  std::string text;  // the whole file, stored in the output's `config` attribute
   std::string title;
   BodyConfig body1, body2;
   std::optional<double> friction;  // global Coulomb coefficient
@@ -152,7 +152,6 @@ struct SceneConfig {
 SceneConfig load_scene(const std::string& path);
 // Same, from text; `name` stands for the file in messages and relative paths resolve against
 // `base_dir`.
-SceneConfig parse_scene(const std::string& text, const std::string& name,
-                        const std::string& base_dir = ".");
+SceneConfig parse_scene(const std::string& text, const std::string& name, const std::string& base_dir = ".");
 
 }  // namespace torslip

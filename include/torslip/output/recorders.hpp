@@ -30,16 +30,14 @@ struct FieldsRequest {
 class Hdf5Recorder {
  public:
   Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
-               FieldsRequest fields,
-               const std::vector<std::pair<std::string, std::string>>& attributes);
+               FieldsRequest fields, const std::vector<std::pair<std::string, std::string>>& attributes);
   ~Hdf5Recorder();  // closes the file
   Hdf5Recorder(const Hdf5Recorder&) = delete;
   Hdf5Recorder& operator=(const Hdf5Recorder&) = delete;
 
   // row: one value per column, in order. traction: 2N values in Pa (interleaved x, y);
   // state: N values 0/1. Either may be null when not requested.
-  void append(const std::vector<double>& row, const Eigen::VectorXd* traction,
-              const Eigen::VectorXi* state);
+  void append(const std::vector<double>& row, const Eigen::VectorXd* traction, const Eigen::VectorXi* state);
   // An attribute on "/", replaced where it exists: text, float64 or int64.
   void set_attribute(const std::string& name, const std::string& value);
   void set_number_attribute(const std::string& name, double value);

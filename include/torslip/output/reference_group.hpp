@@ -13,6 +13,7 @@ namespace torslip {
 // Opens the closed HDF5 file at `path` and adds /reference for the first /series/step-many
 // targets; writes nothing when the scene has no closed form (contact_reference) or its numbers
 // are not finite. Throws std::runtime_error ("cannot write <path>: ...") when HDF5 fails.
-void write_reference_group(const std::string& path, const SceneConfig& scene, const std::vector<Target>& targets);
+void write_reference_group(const std::string& path, const SceneConfig& scene,
+                           const std::vector<Target>& targets);
 
 }  // namespace torslip

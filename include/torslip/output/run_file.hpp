@@ -9,9 +9,9 @@ namespace torslip {
 
 struct RunFile {
   std::string path;
-  std::map<std::string, std::vector<double>> series;     // /series/<name>, integers as doubles
-  std::map<std::string, std::string> text_attributes;    // string attributes on "/"
-  std::map<std::string, double> number_attributes;       // numeric scalar attributes on "/"
+  std::map<std::string, std::vector<double>> series;   // /series/<name>, integers as doubles
+  std::map<std::string, std::string> text_attributes;  // string attributes on "/"
+  std::map<std::string, double> number_attributes;     // numeric scalar attributes on "/"
   std::size_t steps() const { return series.empty() ? 0 : series.begin()->second.size(); }
 };
 

@@ -38,7 +38,7 @@ double lubkin_moment_at_twist(double gamma, double f, double P, double a, double
 double lubkin_cycle_dissipation(double c, double f, double P, double a, double G);
 
 // ---- Uniform pressure p = P/(πa²) on a circle ----
-double uniform_max_moment(double f, double P, double a);  // 2 f P a / 3
+double uniform_max_moment(double f, double P, double a);        // 2 f P a / 3
 double uniform_moment(double c, double f, double P, double a);  // (4fpa/3)[a² arccos(c/a) + c sqrt(a²−c²)]
 double uniform_stick_radius(double M, double f, double P, double a);
 // (f p/(2G)) arccosh(a/c), odd in M; ±inf at |M| ≥ M_max.
@@ -46,14 +46,14 @@ double uniform_twist(double M, double f, double P, double a, double G);
 double uniform_twist_at_stick_radius(double c, double f, double P, double a, double G);
 // f p in the slip annulus, (2 f p/π) arctan(r sqrt(a² − c²)/(a sqrt(c² − r²))) in the stick disc.
 double uniform_traction(double r, double c, double f, double P, double a);
-double uniform_stick_radius_at_twist(double gamma, double f, double P, double a, double G);  // a/cosh(2Gγ/(fp))
+double uniform_stick_radius_at_twist(double gamma, double f, double P, double a,
+                                     double G);  // a/cosh(2Gγ/(fp))
 double uniform_moment_at_twist(double gamma, double f, double P, double a, double G);
 double uniform_cycle_dissipation(double c, double f, double P, double a, double G);
 
 // ---- Masing's rule with Jäger's memory (any odd virgin curve γ_v(M)) ----
 // Twist along a branch that started at the reversal (M_r, γ_r): γ_r ± 2 γ_v(|M − M_r|/2).
-double masing_branch(const std::function<double(double)>& virgin, double M_r, double gamma_r,
-                     double M);
+double masing_branch(const std::function<double(double)>& virgin, double M_r, double gamma_r, double M);
 // Dissipation per cycle between ±M*: W = 4 M* γ* − 8 ∫_0^{M*} γ_v dM (γ* = γ_v(M*)).
 double cycle_dissipation(const std::function<double(double)>& virgin, double M_star);
 
@@ -69,7 +69,9 @@ class MasingMemory {
 
  private:
   std::function<double(double)> virgin_;
-  struct Turn { double M, gamma; };
+  struct Turn {
+    double M, gamma;
+  };
   std::vector<Turn> turns_;  // reversal points still remembered, oldest first
   double M_ = 0.0, gamma_ = 0.0;
   int direction_ = 0;

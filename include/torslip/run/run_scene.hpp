@@ -29,6 +29,7 @@ struct RunOptions {
 // early says why on `err`, naming the files that hold its finished steps. The HDF5 file's
 // attributes `status` and `message` say how the run ended (docs/OUTPUT.md). Set-up failures throw
 // (InputError, SolverError), as do output files that cannot be written.
-RunStatus run_scene(const SceneConfig& scene, const RunOptions& options, std::ostream& log, std::ostream& err);
+RunStatus run_scene(const SceneConfig& scene, const RunOptions& options, std::ostream& log,
+                    std::ostream& err);
 
 }  // namespace torslip

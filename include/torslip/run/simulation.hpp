@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "torslip/input/scene.hpp"
 #include "torslip/elastic/influence.hpp"
-#include "torslip/history/history.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/input/scene.hpp"
 #include "torslip/solvers/problem.hpp"
 
 namespace torslip {
@@ -45,13 +45,13 @@ struct StepData {
   std::size_t index = 0;
   Target target;
   const ContactState* state = nullptr;
-  RigidMotion increment;     // the step's rigid-motion increment
-  int iterations = 0;        // solver iterations, failed attempts included
-  int linear_iterations = 0; // the cone solver's CG iterations on the finest grid, likewise
-  int substeps = 0;          // 1 unless the step was split
-  double residual = 0.0;     // of the recorded state
-  double dissipation = 0.0;  // cumulative, J
-  double wall_time = 0.0;    // s
+  RigidMotion increment;      // the step's rigid-motion increment
+  int iterations = 0;         // solver iterations, failed attempts included
+  int linear_iterations = 0;  // the cone solver's CG iterations on the finest grid, likewise
+  int substeps = 0;           // 1 unless the step was split
+  double residual = 0.0;      // of the recorded state
+  double dissipation = 0.0;   // cumulative, J
+  double wall_time = 0.0;     // s
 };
 
 // A scene made ready to run: grid, operator, problem, solver and the expanded history. On the

@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "torslip/input/scene.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/input/scene.hpp"
 #include "torslip/solvers/problem.hpp"
 
 namespace torslip {
@@ -19,13 +19,13 @@ namespace torslip {
 // (ring_grading below; docs/THEORY.md says why), and their loads.
 struct Rings {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // centre of the circle, m
-  double a = 0.0;                                     // contact radius, m
-  double load = 0.0;                                  // normal load of the whole circle, N
-  Eigen::VectorXd lo, hi;   // inner and outer radius of each ring, m
-  Eigen::VectorXd r;        // collocation radius r_i = m_i / area_i (the ring's moment radius), m
-  Eigen::VectorXd area;     // π (hi² − lo²), m²
-  Eigen::VectorXd moment;   // m_i = 2π (hi³ − lo³)/3: moment of a unit uniform traction on the ring, m³
-  Eigen::VectorXd P;        // normal force on the ring (the pressure integrated exactly), N
+  double a = 0.0;                                    // contact radius, m
+  double load = 0.0;                                 // normal load of the whole circle, N
+  Eigen::VectorXd lo, hi;                            // inner and outer radius of each ring, m
+  Eigen::VectorXd r;       // collocation radius r_i = m_i / area_i (the ring's moment radius), m
+  Eigen::VectorXd area;    // π (hi² − lo²), m²
+  Eigen::VectorXd moment;  // m_i = 2π (hi³ − lo³)/3: moment of a unit uniform traction on the ring, m³
+  Eigen::VectorXd P;       // normal force on the ring (the pressure integrated exactly), N
   Eigen::VectorXd friction;  // Coulomb coefficient
   int size() const { return static_cast<int>(r.size()); }
 };
@@ -68,15 +68,15 @@ Eigen::MatrixXd ring_influence(const Rings& rings, double compliance);
 struct RingProblem {
   RingProblem(const Rings& rings, double compliance);
   const Rings& rings;
-  double compliance = 0.0;   // c = 1/G1 + 1/G2, 1/Pa
-  Eigen::MatrixXd C;         // m/Pa
-  Eigen::VectorXd bound;     // friction bound on the traction, f_i P_i / area_i, Pa
-  Eigen::VectorXd g;         // friction bound on the ring force, f_i P_i, N
-  Eigen::VectorXd rho;       // ring stiffness area_i / C_ii, N/m (turns a slip into a force)
-  double rho_mean = 0.0;     // 1 / mean of C_ii/area_i, N/m
-  double radius = 0.0;       // RMS radius of the g_i, m
-  double lever = 0.0;        // Σ g_i r_i, N·m (scales the moment residual)
-  double max_moment = 0.0;   // Σ bound_i m_i: every ring slipping, N·m
+  double compliance = 0.0;  // c = 1/G1 + 1/G2, 1/Pa
+  Eigen::MatrixXd C;        // m/Pa
+  Eigen::VectorXd bound;    // friction bound on the traction, f_i P_i / area_i, Pa
+  Eigen::VectorXd g;        // friction bound on the ring force, f_i P_i, N
+  Eigen::VectorXd rho;      // ring stiffness area_i / C_ii, N/m (turns a slip into a force)
+  double rho_mean = 0.0;    // 1 / mean of C_ii/area_i, N/m
+  double radius = 0.0;      // RMS radius of the g_i, m
+  double lever = 0.0;       // Σ g_i r_i, N·m (scales the moment residual)
+  double max_moment = 0.0;  // Σ bound_i m_i: every ring slipping, N·m
   int size() const { return rings.size(); }
 };
 

@@ -11,8 +11,7 @@ namespace torslip {
 // The exact incremental solver (semismooth Newton on the stick/slip active set, docs/THEORY.md).
 // With the half-spaces' compliance and an FFT operator on a large grid, each step starts from the
 // same step solved on a grid twice as coarse (recursively: the nested start, docs/THEORY.md).
-std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem,
-                                             const SolverConfig& config,
+std::unique_ptr<StepSolver> make_cone_solver(const ContactProblem& problem, const SolverConfig& config,
                                              const Compliance* compliance = nullptr);
 
 // The axisymmetric ring path (include/torslip/solvers/axisym.hpp): the same incremental problem for one
@@ -23,11 +22,9 @@ std::unique_ptr<StepSolver> make_axisym_solver(const RingProblem& problem, const
 // The seed paper's procedure: force directions fixed by a pre-processor, the modified linear
 // program (restricted-basis simplex) and the centre-of-rotation iteration; total, moment control
 // only (include/torslip/solvers/paper.hpp, docs/THEORY.md).
-std::unique_ptr<StepSolver> make_paper_lp_solver(const ContactProblem& problem,
-                                                 const SolverConfig& config);
+std::unique_ptr<StepSolver> make_paper_lp_solver(const ContactProblem& problem, const SolverConfig& config);
 // The seed paper's nonlinear program (its Section 4), solved by KINSOL from paper-lp's solution
 // at the centroid; says so when it does not converge.
-std::unique_ptr<StepSolver> make_paper_nlp_solver(const ContactProblem& problem,
-                                                  const SolverConfig& config);
+std::unique_ptr<StepSolver> make_paper_nlp_solver(const ContactProblem& problem, const SolverConfig& config);
 
 }  // namespace torslip

@@ -14,26 +14,26 @@
 #include <string>
 #include <vector>
 
-#include "torslip/solvers/simplex.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
+#include "torslip/solvers/simplex.hpp"
 
 namespace torslip {
 
 struct FixedCentreResult {
-  bool ok = false;             // LP optimal at every direction iteration
+  bool ok = false;  // LP optimal at every direction iteration
   bool directions_converged = false;
-  std::string why;             // when !ok or !directions_converged
+  std::string why;                                   // when !ok or !directions_converged
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // c, m
-  Eigen::VectorXd F;           // 2N force vectors F_k φ̂_k, N
-  Eigen::VectorXd Y1;          // N circumferential slip, m
-  Eigen::VectorXi slip;        // N: 1 where Y1_k > 0
-  double gamma = 0.0;          // rigid rotation about c, rad
-  Eigen::Vector2d force = Eigen::Vector2d::Zero();  // Σ F_k, N (the centre iteration drives it to 0)
-  int direction_iterations = 0;  // LP solves in the direction loop
-  int pivots = 0;                // simplex pivots over those solves
-  int warm_solves = 0;           // solves where the previous basis was still optimal (no pivot)
-  double direction_change = 0.0; // last max_k |Δφ̂_k| |F_k| / ḡ
+  Eigen::VectorXd F;                                 // 2N force vectors F_k φ̂_k, N
+  Eigen::VectorXd Y1;                                // N circumferential slip, m
+  Eigen::VectorXi slip;                              // N: 1 where Y1_k > 0
+  double gamma = 0.0;                                // rigid rotation about c, rad
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();   // Σ F_k, N (the centre iteration drives it to 0)
+  int direction_iterations = 0;                      // LP solves in the direction loop
+  int pivots = 0;                                    // simplex pivots over those solves
+  int warm_solves = 0;            // solves where the previous basis was still optimal (no pivot)
+  double direction_change = 0.0;  // last max_k |Δφ̂_k| |F_k| / ḡ
 };
 
 // Solves the fixed-centre program and iterates the force directions φ̂_k to their fixed point
@@ -54,7 +54,7 @@ class FixedCentreLp {
   Eigen::MatrixXd own_;
   double tol_;
   int max_it_;
-  Eigen::VectorXd psi_;       // angle of φ̂_k from θ̂_k, rad
+  Eigen::VectorXd psi_;  // angle of φ̂_k from θ̂_k, rad
   std::vector<int> basis_;
 };
 
@@ -68,8 +68,8 @@ struct PaperDiagnostics {
   int direction_iterations = 0;  // LP solves over all centres
   int pivots = 0;                // simplex pivots over all LP solves
   int warm_solves = 0;
-  int newton_iterations = 0;     // paper-nlp: KINSOL's nonlinear iterations
-  std::string details;           // one line for logs
+  int newton_iterations = 0;  // paper-nlp: KINSOL's nonlinear iterations
+  std::string details;        // one line for logs
 };
 
 // nullptr unless `solver` was made by make_paper_lp_solver or make_paper_nlp_solver.

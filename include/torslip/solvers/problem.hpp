@@ -14,9 +14,9 @@
 #include <memory>
 #include <string>
 
-#include "torslip/input/scene.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/input/scene.hpp"
 
 namespace torslip {
 
@@ -26,9 +26,9 @@ namespace torslip {
 // along x at c̄), a mirror about x = c̄_x one on that line, and symmetry under a half turn about
 // c̄ (both mirrors, or a point-symmetric contact) gives the centre c̄ itself.
 struct ContactSymmetry {
-  bool mirror_y_line = false;  // g(x, 2c̄_y − y) = g(x, y)
-  bool mirror_x_line = false;  // g(2c̄_x − x, y) = g(x, y)
-  bool half_turn = false;      // g(2c̄ − x) = g(x)
+  bool mirror_y_line = false;                                   // g(x, 2c̄_y − y) = g(x, y)
+  bool mirror_x_line = false;                                   // g(2c̄_x − x, y) = g(x, y)
+  bool half_turn = false;                                       // g(2c̄ − x) = g(x)
   bool fixes_dx() const { return mirror_y_line || half_turn; }  // translation at c̄, x component
   bool fixes_dy() const { return mirror_x_line || half_turn; }
   // What the solvers leave out, in words (empty: nothing).
@@ -40,13 +40,13 @@ struct ContactProblem {
   ContactProblem(const ContactGrid& grid, const InfluenceOperator& A);
   const ContactGrid& grid;
   const InfluenceOperator& A;
-  Eigen::VectorXd g;          // friction bound f_k P_k, N
-  Eigen::Vector2d centroid;   // load-weighted centroid of the g_k, m (origin of the solvers' rigid motion)
-  double radius = 0.0;        // RMS distance of the g_k from the centroid, m (scales moments)
-  double rho = 0.0;           // 1/mean self-compliance, N/m: turns a slip into a force for residuals
-  double max_moment = 0.0;    // largest moment the contact can carry: min_c Σ g_k |x_k − c|, N·m
+  Eigen::VectorXd g;         // friction bound f_k P_k, N
+  Eigen::Vector2d centroid;  // load-weighted centroid of the g_k, m (origin of the solvers' rigid motion)
+  double radius = 0.0;       // RMS distance of the g_k from the centroid, m (scales moments)
+  double rho = 0.0;          // 1/mean self-compliance, N/m: turns a slip into a force for residuals
+  double max_moment = 0.0;   // largest moment the contact can carry: min_c Σ g_k |x_k − c|, N·m
   Eigen::Vector2d gross_slip_centre;  // the minimising c (weighted Fermat–Weber point), m
-  ContactSymmetry symmetry;   // found on the lattice, to 1e-9 of the largest g_k
+  ContactSymmetry symmetry;           // found on the lattice, to 1e-9 of the largest g_k
   int size() const { return grid.size(); }
 };
 
@@ -57,11 +57,11 @@ struct RigidMotion {
 
 // The state at the end of a step: the memory the next step starts from.
 struct ContactState {
-  Eigen::VectorXd F;      // 2N element forces, interleaved (x, y), N
-  Eigen::VectorXd s;      // 2N slip increments of the last step, m
-  Eigen::VectorXi slip;   // N: 1 where the element slipped during the last step
-  RigidMotion motion;     // accumulated rigid motion
-  double M = 0.0;         // moment Σ x_k × F_k, N·m
+  Eigen::VectorXd F;     // 2N element forces, interleaved (x, y), N
+  Eigen::VectorXd s;     // 2N slip increments of the last step, m
+  Eigen::VectorXi slip;  // N: 1 where the element slipped during the last step
+  RigidMotion motion;    // accumulated rigid motion
+  double M = 0.0;        // moment Σ x_k × F_k, N·m
   static ContactState unloaded(int n_elements);
 };
 
@@ -72,10 +72,11 @@ struct StepTarget {
 
 // The largest relative violation of the contact conditions, by kind (docs/THEORY.md).
 struct Residual {
-  double cone = 0.0;         // max (|F_k| − g_k)₊ / g_k
-  double complementarity = 0.0;  // max |F_k − proj_k(F_k + ρ s_k)| / ḡ: stick compatibility and slip direction
-  double force = 0.0;        // |Σ F_k| / Σ g_k
-  double moment = 0.0;       // |Σ x_k × F_k − M| / Σ g_k |x_k − x̄| (moment control only)
+  double cone = 0.0;  // max (|F_k| − g_k)₊ / g_k
+  double complementarity =
+      0.0;              // max |F_k − proj_k(F_k + ρ s_k)| / ḡ: stick compatibility and slip direction
+  double force = 0.0;   // |Σ F_k| / Σ g_k
+  double moment = 0.0;  // |Σ x_k × F_k − M| / Σ g_k |x_k − x̄| (moment control only)
   double max() const;
   // "(cone …, complementarity …, force …, moment …)", for the solvers' messages.
   std::string parts() const;
@@ -83,17 +84,16 @@ struct Residual {
 
 // Evaluates the residual of a candidate end-of-step state; also returns the slip increments.
 Residual contact_residual(const ContactProblem& problem, const Eigen::VectorXd& F_old,
-                          const Eigen::VectorXd& F, const RigidMotion& increment,
-                          const StepTarget& target, const RigidMotion& motion_old,
-                          Eigen::VectorXd* slip_out = nullptr);
+                          const Eigen::VectorXd& F, const RigidMotion& increment, const StepTarget& target,
+                          const RigidMotion& motion_old, Eigen::VectorXd* slip_out = nullptr);
 
 struct StepReport {
   RigidMotion increment;
   int iterations = 0;
   double residual = 0.0;
   bool converged = false;
-  std::string why;           // when not converged
-  double dissipation = 0.0;  // Σ F_k · s_k over the step, J
+  std::string why;            // when not converged
+  double dissipation = 0.0;   // Σ F_k · s_k over the step, J
   int linear_iterations = 0;  // conjugate-gradient iterations on this grid (cone with FFT products)
 };
 
@@ -103,8 +103,7 @@ class StepSolver {
   virtual std::string name() const = 0;
   // true: the solver carries the previous state (memory); false: each step is solved from scratch.
   virtual bool incremental() const = 0;
-  virtual StepReport solve(const ContactState& previous, const StepTarget& target,
-                           ContactState& next) = 0;
+  virtual StepReport solve(const ContactState& previous, const StepTarget& target, ContactState& next) = 0;
 };
 
 }  // namespace torslip

@@ -21,9 +21,9 @@
 namespace torslip {
 
 struct LinearProgram {
-  Eigen::MatrixXd A;   // m × n
-  Eigen::VectorXd b;   // m
-  Eigen::VectorXd c;   // n, or empty: a feasibility problem (phase 1 alone)
+  Eigen::MatrixXd A;                             // m × n
+  Eigen::VectorXd b;                             // m
+  Eigen::VectorXd c;                             // n, or empty: a feasibility problem (phase 1 alone)
   std::vector<std::pair<int, int>> complements;  // column pairs never basic together
 };
 
@@ -42,19 +42,19 @@ enum class SimplexStatus {
   blocked,     // Σ z > 0 and only columns refused by the restricted entry would improve it
   unbounded,   // phase 2: cᵀx has no lower bound
   pivot_limit,
-  singular     // a warm basis was singular (never returned: the solve starts cold instead)
+  singular  // a warm basis was singular (never returned: the solve starts cold instead)
 };
 std::string to_string(SimplexStatus s);
 
 struct SimplexResult {
   SimplexStatus status = SimplexStatus::infeasible;
-  Eigen::VectorXd x;          // n
-  double objective = 0.0;     // cᵀx (0 without c)
-  double infeasibility = 0.0; // Σ z at the end of phase 1
-  int pivots = 0;             // all pivots, both phases and the clean-up of zero artificials
-  int bland_pivots = 0;       // of which under Bland's rule
-  bool warm = false;          // a structural start was accepted as it stood (no pivot)
-  std::vector<int> basis;     // basic column of each row; n + r stands for the artificial of row r
+  Eigen::VectorXd x;           // n
+  double objective = 0.0;      // cᵀx (0 without c)
+  double infeasibility = 0.0;  // Σ z at the end of phase 1
+  int pivots = 0;              // all pivots, both phases and the clean-up of zero artificials
+  int bland_pivots = 0;        // of which under Bland's rule
+  bool warm = false;           // a structural start was accepted as it stood (no pivot)
+  std::vector<int> basis;      // basic column of each row; n + r stands for the artificial of row r
   bool basic(int j) const;
 };
 

@@ -44,7 +44,8 @@ Residual ring_residual(const RingProblem& p, const Eigen::VectorXd& tau_old, con
     res.moment = std::abs(tau.dot(p.rings.moment) - target) / p.lever;
   else
     res.moment = std::abs(twist_old + dtheta - target) * p.radius * p.rho_mean / g_mean;
-  if (!std::isfinite(res.cone + res.complementarity + res.moment)) res.cone = std::numeric_limits<double>::infinity();
+  if (!std::isfinite(res.cone + res.complementarity + res.moment))
+    res.cone = std::numeric_limits<double>::infinity();
   if (slip_out) *slip_out = std::move(s);
   return res;
 }

@@ -32,17 +32,17 @@ class AxisymSolver final : public StepSolver {
  private:
   // τ and dθ for the active set `state` (0 stick, ±1 slip with that sign); false when the stick
   // rings' system is singular.
-  bool solve_set(const Eigen::VectorXi& state, const Eigen::VectorXd& tau_old, Control control,
-                 double target, double dtheta_fixed, Eigen::VectorXd& tau, double& dtheta) const;
+  bool solve_set(const Eigen::VectorXi& state, const Eigen::VectorXd& tau_old, Control control, double target,
+                 double dtheta_fixed, Eigen::VectorXd& tau, double& dtheta) const;
   // The stages of solve: the next active set, the fix of a set with no stick ring under moment
   // control, and the step's report and end state.
   enum class Stop { none, stalled, singular };
-  bool next_active_set(const Eigen::VectorXd& tau, const Eigen::VectorXd& s, const std::set<std::vector<int>>& seen,
-                       Eigen::VectorXi& state) const;
+  bool next_active_set(const Eigen::VectorXd& tau, const Eigen::VectorXd& s,
+                       const std::set<std::vector<int>>& seen, Eigen::VectorXi& state) const;
   void keep_one_sticking(const Eigen::VectorXd& tau, const Eigen::VectorXd& s, Eigen::VectorXi& state) const;
   void report(const Residual& res, int iterations, Stop stop, double dtheta, StepReport& rep) const;
-  void end_state(const ContactState& prev, const Eigen::VectorXd& tau, const Eigen::VectorXd& s, StepReport& rep,
-                 ContactState& next) const;
+  void end_state(const ContactState& prev, const Eigen::VectorXd& tau, const Eigen::VectorXd& s,
+                 StepReport& rep, ContactState& next) const;
 
   const RingProblem& p_;
   SolverConfig cfg_;
@@ -54,8 +54,10 @@ bool AxisymSolver::solve_set(const Eigen::VectorXi& state, const Eigen::VectorXd
   const Rings& R = p_.rings;
   std::vector<int> stick;
   for (int i = 0; i < n_; ++i) {
-    if (state[i] == 0) stick.push_back(i);
-    else tau[i] = state[i] * p_.bound[i];
+    if (state[i] == 0)
+      stick.push_back(i);
+    else
+      tau[i] = state[i] * p_.bound[i];
   }
   const int m = static_cast<int>(stick.size());
   // The stick rings' equations s_i = 0: C_SS τ_S = C τ_old − C_SL τ_L + r_S dθ.
@@ -108,7 +110,8 @@ StepReport AxisymSolver::solve(const ContactState& prev, const StepTarget& targe
   const double direction = control == Control::twist ? dtheta_fixed : target.value - prev.M;
   Eigen::VectorXi state = Eigen::VectorXi::Zero(n_);
   for (int i = 0; i < n_; ++i)
-    if (prev.slip.size() == n_ && prev.slip[i] != 0 && tau_old[i] * direction > 0.0) state[i] = tau_old[i] > 0.0 ? 1 : -1;
+    if (prev.slip.size() == n_ && prev.slip[i] != 0 && tau_old[i] * direction > 0.0)
+      state[i] = tau_old[i] > 0.0 ? 1 : -1;
 
   Eigen::VectorXd tau = tau_old, s(n_);
   double dtheta = dtheta_fixed;
@@ -176,7 +179,8 @@ void AxisymSolver::keep_one_sticking(const Eigen::VectorXd& tau, const Eigen::Ve
 
 // The report, with why the iteration stopped short, and the rigid motion: a rotation dθ about
 // the circle's centre.
-void AxisymSolver::report(const Residual& res, int iterations, Stop stop, double dtheta, StepReport& rep) const {
+void AxisymSolver::report(const Residual& res, int iterations, Stop stop, double dtheta,
+                          StepReport& rep) const {
   rep.iterations = iterations;
   rep.residual = res.max();
   rep.converged = res.max() <= cfg_.tolerance;
@@ -185,8 +189,9 @@ void AxisymSolver::report(const Residual& res, int iterations, Stop stop, double
     if (stop == Stop::singular)
       why << "the stick rings' system is singular";
     else if (stop == Stop::stalled)
-      why << "the active set repeats with the residual " << res.max() << " above the tolerance " << cfg_.tolerance
-          << " (cone " << res.cone << ", complementarity " << res.complementarity << ", moment " << res.moment << ")";
+      why << "the active set repeats with the residual " << res.max() << " above the tolerance "
+          << cfg_.tolerance << " (cone " << res.cone << ", complementarity " << res.complementarity
+          << ", moment " << res.moment << ")";
     else if (!std::isfinite(res.max()))
       why << "the iteration produced a non-finite value";
     else

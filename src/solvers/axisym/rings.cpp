@@ -118,7 +118,8 @@ Eigen::MatrixXd ring_influence(const Rings& rings, double compliance) {
 Rings build_rings(const SceneConfig& scene, int n, double grading) {
   const std::string why = axisymmetric_contact_obstacle(scene);
   if (!why.empty())
-    throw InputError(scene.solver.method_mark, "solver.method", "the ring path needs an axisymmetric contact: " + why);
+    throw InputError(scene.solver.method_mark, "solver.method",
+                     "the ring path needs an axisymmetric contact: " + why);
   Rings R;
   bool hertz = true;
   double p = 0.0, f = 0.0;  // Hertz: p0; uniform: the pressure

@@ -138,7 +138,8 @@ class ConeSolver final : public StepSolver {
   bool start_from_coarse(const Step& step, Iterate& x);
   bool solve_newton_system(bool nested, double residual, Eigen::VectorXd& y, Eigen::VectorXd& dw,
                            StepReport& rep);
-  void line_search(const Step& step, const Eigen::VectorXd& F_full, const Eigen::VectorXd& dw, Iterate& x) const;
+  void line_search(const Step& step, const Eigen::VectorXd& F_full, const Eigen::VectorXd& dw,
+                   Iterate& x) const;
   void finish(const Step& step, const Iterate& x, int iterations, StepReport& rep, ContactState& next) const;
 
   // active_set.cpp: set_ from z = F + ρ s (every element in stick for the elastic predictor),

@@ -27,7 +27,8 @@ CentreGeometry geometry_about(const ContactProblem& p, const Eigen::Vector2d& c,
   for (int k = 0; k < N; ++k) {
     const Eigen::Vector2d d(p.grid.x[k] - c.x(), p.grid.y[k] - c.y());
     geo.r[k] = d.norm();
-    geo.th.col(k) = geo.r[k] > 1e-12 * L ? Eigen::Vector2d(-d.y(), d.x()) / geo.r[k] : Eigen::Vector2d(1.0, 0.0);
+    geo.th.col(k) =
+        geo.r[k] > 1e-12 * L ? Eigen::Vector2d(-d.y(), d.x()) / geo.r[k] : Eigen::Vector2d(1.0, 0.0);
   }
   return geo;
 }
@@ -68,8 +69,8 @@ struct Directions {
   Eigen::MatrixXd phi, APhi;  // 2 × N, 2N × N
 };
 
-void set_directions(const Eigen::MatrixXd& A, const CentreGeometry& geo, const Eigen::VectorXd& psi, double rho,
-                    double L, Directions& dir, LinearProgram& lp) {
+void set_directions(const Eigen::MatrixXd& A, const CentreGeometry& geo, const Eigen::VectorXd& psi,
+                    double rho, double L, Directions& dir, LinearProgram& lp) {
   const int N = static_cast<int>(psi.size());
   const Eigen::MatrixXd& th = geo.th;
   Eigen::MatrixXd& phi = dir.phi;
@@ -80,14 +81,15 @@ void set_directions(const Eigen::MatrixXd& A, const CentreGeometry& geo, const E
   }
   for (int l = 0; l < N; ++l) APhi.col(l) = A.col(2 * l) * phi(0, l) + A.col(2 * l + 1) * phi(1, l);
   for (int l = 0; l < N; ++l)
-    for (int k = 0; k < N; ++k) lp.A(k, l) = rho * (th(0, k) * APhi(2 * k, l) + th(1, k) * APhi(2 * k + 1, l));
+    for (int k = 0; k < N; ++k)
+      lp.A(k, l) = rho * (th(0, k) * APhi(2 * k, l) + th(1, k) * APhi(2 * k + 1, l));
   for (int k = 0; k < N; ++k) lp.A(2 * N, k) = th.col(k).dot(phi.col(k)) * geo.r[k] / L;
 }
 
 std::string program_failure(const SimplexResult& sr, const Eigen::Vector2d& c, double gbar, double M) {
   std::ostringstream why;
-  why << "the modified linear program at centre (" << c.x() << ", " << c.y() << ") m is " << to_string(sr.status)
-      << " (Σz = " << sr.infeasibility * gbar << " in force units)";
+  why << "the modified linear program at centre (" << c.x() << ", " << c.y() << ") m is "
+      << to_string(sr.status) << " (Σz = " << sr.infeasibility * gbar << " in force units)";
   if (sr.status == SimplexStatus::infeasible || sr.status == SimplexStatus::blocked)
     why << "; the moment " << M << " N·m may exceed what the fixed directions can carry about this centre";
   return why.str();

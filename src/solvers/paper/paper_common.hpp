@@ -80,9 +80,9 @@ inline RigidMotion rotation_about(double gamma, const Eigen::Vector2d& c) {
 // residual and dissipation. The dissipation of the step is Σ_k max(0, F_k·(s_k − s_prev,k)), with
 // s_prev the slip of the previous state when this solver produced it (zero from the unloaded state).
 inline Residual finish_state(const ContactProblem& p, const Eigen::VectorXd& F, double gamma,
-                             const Eigen::Vector2d& c, const Eigen::VectorXi& slip,
-                             const StepTarget& target, const ContactState& prev, ContactState& next,
-                             StepReport& rep, Eigen::VectorXd& last_F, Eigen::VectorXd& last_s) {
+                             const Eigen::Vector2d& c, const Eigen::VectorXi& slip, const StepTarget& target,
+                             const ContactState& prev, ContactState& next, StepReport& rep,
+                             Eigen::VectorXd& last_F, Eigen::VectorXd& last_s) {
   const int n = p.size();
   rep.increment = rotation_about(gamma, c);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2 * n);
@@ -90,7 +90,8 @@ inline Residual finish_state(const ContactProblem& p, const Eigen::VectorXd& F, 
   const Residual res = contact_residual(p, zero, F, rep.increment, target, RigidMotion{}, &s);
   rep.residual = res.max();
   Eigen::VectorXd s_prev = zero;
-  if (last_F.size() == 2 * n && prev.F.size() == 2 * n && (prev.F - last_F).norm() <= 1e-12 * (1.0 + F.norm()))
+  if (last_F.size() == 2 * n && prev.F.size() == 2 * n &&
+      (prev.F - last_F).norm() <= 1e-12 * (1.0 + F.norm()))
     s_prev = last_s;
   rep.dissipation = 0.0;
   for (int k = 0; k < n; ++k)
@@ -109,25 +110,25 @@ inline Residual finish_state(const ContactProblem& p, const Eigen::VectorXd& F, 
 // The steps both solvers settle before solving anything: twist control (not defined for them),
 // zero moment (the unloaded state) and a moment at or beyond gross slip. Returns true, with `rep`
 // and (for zero moment) `next` filled, when the step is settled.
-inline bool settle_without_solving(const ContactProblem& p, const StepTarget& target, const ContactState& prev,
-                                   ContactState& next, StepReport& rep, PaperDiagnostics& diag,
-                                   Eigen::VectorXd& last_F, Eigen::VectorXd& last_s) {
+inline bool settle_without_solving(const ContactProblem& p, const StepTarget& target,
+                                   const ContactState& prev, ContactState& next, StepReport& rep,
+                                   PaperDiagnostics& diag, Eigen::VectorXd& last_F, Eigen::VectorXd& last_s) {
   const int n = p.size();
   if (target.control != Control::moment) {
     rep.why = "paper-lp/paper-nlp are moment-controlled";
     return true;
   }
   if (target.value == 0.0) {
-    finish_state(p, Eigen::VectorXd::Zero(2 * n), 0.0, p.centroid, Eigen::VectorXi::Zero(n), target, prev, next,
-                 rep, last_F, last_s);
+    finish_state(p, Eigen::VectorXd::Zero(2 * n), 0.0, p.centroid, Eigen::VectorXi::Zero(n), target, prev,
+                 next, rep, last_F, last_s);
     rep.converged = true;
     diag.centre = p.centroid;
     return true;
   }
   if (std::abs(target.value) >= p.max_moment) {
     std::ostringstream why;
-    why << "moment " << target.value << " N·m at or beyond the largest the contact can carry, " << p.max_moment
-        << " N·m (gross slip)";
+    why << "moment " << target.value << " N·m at or beyond the largest the contact can carry, "
+        << p.max_moment << " N·m (gross slip)";
     rep.why = why.str();
     return true;
   }

@@ -193,10 +193,11 @@ void PaperLpSolver::finish(const StepTarget& target, const ContactState& prev, C
   rep.iterations = diag_.centre_iterations;
   rep.converged = best_norm_ <= tol_;
   std::ostringstream d;
-  d << "centre (" << s.centre.x() << ", " << s.centre.y() << ") m, gamma " << s.gamma << " rad, |sum F|/sum g "
-    << best_norm_ << " (tol " << tol_ << "), " << diag_.centre_iterations << " centres, "
-    << diag_.direction_iterations << " LP solves (" << diag_.warm_solves << " warm), " << diag_.pivots
-    << " pivots" << (how.empty() ? "" : "; " + how) << "; exact-problem residual " << res.max();
+  d << "centre (" << s.centre.x() << ", " << s.centre.y() << ") m, gamma " << s.gamma
+    << " rad, |sum F|/sum g " << best_norm_ << " (tol " << tol_ << "), " << diag_.centre_iterations
+    << " centres, " << diag_.direction_iterations << " LP solves (" << diag_.warm_solves << " warm), "
+    << diag_.pivots << " pivots" << (how.empty() ? "" : "; " + how) << "; exact-problem residual "
+    << res.max();
   diag_.details = d.str();
   if (!rep.converged) {
     std::ostringstream why;

@@ -204,8 +204,8 @@ StepReport PaperNlpSolver::solve(const ContactState& prev, const StepTarget& tar
   if (!rep.converged) {
     std::ostringstream why;
     why << "paper-nlp did not converge (the paper warns its nonlinear program may not): KINSOL "
-        << paper::kinsol_flag(flag) << " after " << nni << " iterations, residual " << res.max()
-        << " above " << tol_ << " " << res.parts();
+        << paper::kinsol_flag(flag) << " after " << nni << " iterations, residual " << res.max() << " above "
+        << tol_ << " " << res.parts();
     rep.why = why.str();
   }
   return rep;

@@ -10,12 +10,18 @@ namespace torslip {
 
 std::string to_string(SimplexStatus s) {
   switch (s) {
-    case SimplexStatus::optimal: return "optimal";
-    case SimplexStatus::infeasible: return "infeasible";
-    case SimplexStatus::blocked: return "blocked by the restricted basis entry";
-    case SimplexStatus::unbounded: return "unbounded";
-    case SimplexStatus::pivot_limit: return "pivot limit reached";
-    case SimplexStatus::singular: return "singular basis";
+    case SimplexStatus::optimal:
+      return "optimal";
+    case SimplexStatus::infeasible:
+      return "infeasible";
+    case SimplexStatus::blocked:
+      return "blocked by the restricted basis entry";
+    case SimplexStatus::unbounded:
+      return "unbounded";
+    case SimplexStatus::pivot_limit:
+      return "pivot limit reached";
+    case SimplexStatus::singular:
+      return "singular basis";
   }
   return "?";
 }
@@ -82,7 +88,8 @@ class Tableau {
     T_.col(rhs()).head(m_) = x.cwiseMax(0.0);
     basis_ = start;
     std::fill(row_of_.begin(), row_of_.end(), -1);
-    for (int r = 0; r < m_; ++r) row_of_[start[r]] = r, T_.col(start[r]).head(m_) = Eigen::VectorXd::Unit(m_, r);
+    for (int r = 0; r < m_; ++r)
+      row_of_[start[r]] = r, T_.col(start[r]).head(m_) = Eigen::VectorXd::Unit(m_, r);
     for (int j = n_; j < n_ + m_; ++j) live_[j] = in[j];
     // Phase-1 costs: 1 on each artificial, reduced over the new basis.
     T_.row(m_).setZero();
@@ -200,8 +207,7 @@ class Tableau {
     const double tol = o_.optimality_tol;
     for (int j = 0; j < n_; ++j)
       if (row_of_[j] < 0 && T_(m_, j) < -tol) cand_.push_back(j);
-    if (!bland)
-      std::sort(cand_.begin(), cand_.end(), [&](int a, int b) { return T_(m_, a) < T_(m_, b); });
+    if (!bland) std::sort(cand_.begin(), cand_.end(), [&](int a, int b) { return T_(m_, a) < T_(m_, b); });
     for (int j : cand_) {
       const int cr = comp_[j] >= 0 ? row_of_[comp_[j]] : -1;
       const int r = ratio_test(j, bland, cr);
