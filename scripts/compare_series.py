@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Compares the CSV series of two folders written by scripts/series_snapshot.sh.
 
-Every column but wall_time must agree to a relative tolerance (default 1e-12), measured against
+Every column of BEFORE but wall_time must agree (AFTER may add columns at the end) to a relative tolerance (default 1e-12), measured against
 the column's largest magnitude, so that values passing through zero are judged on the column's
 scale. Prints one line per scene and exits 1 when any scene differs or is missing.
 
@@ -23,7 +23,7 @@ def read(path):
 def compare(a, b, rtol):
     head_a, rows_a = read(a)
     head_b, rows_b = read(b)
-    if head_a != head_b:
+    if head_b[: len(head_a)] != head_a:
         return f"columns differ: {head_a} / {head_b}"
     if len(rows_a) != len(rows_b):
         return f"{len(rows_a)} rows / {len(rows_b)} rows"
@@ -42,7 +42,10 @@ def compare(a, b, rtol):
                 return f"column {name} row {i}: {u!r} / {v!r} (relative {d:.3g})"
             if d > worst[0]:
                 worst = (d, name)
-    return None if worst[0] == 0 else f"ok, largest relative difference {worst[0]:.3g} ({worst[1]})"
+    added = f" (columns added after: {', '.join(head_b[len(head_a):])})" if len(head_b) > len(head_a) else ""
+    if worst[0] == 0:
+        return None if not added else "ok, identical" + added
+    return f"ok, largest relative difference {worst[0]:.3g} ({worst[1]}){added}"
 
 
 def main():
