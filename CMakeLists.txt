@@ -77,7 +77,8 @@ if(TORSLIP_TESTS)
   foreach(src ${TORSLIP_TESTS_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_compile_options(${name} PRIVATE ${TORSLIP_WARNINGS})
+    # The tests show their warnings; the errors-on-warnings rule is for the library and the program.
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
     target_link_libraries(${name} PRIVATE torslip_apps GTest::gtest GTest::gtest_main)
     # Unit tests of one part may include the headers that live beside its sources.
     target_include_directories(${name} PRIVATE src)

@@ -146,7 +146,9 @@ TEST(RingKernel, RingsTileTheDiscAndCarryTheLoad) {
     EXPECT_EQ(R.hi[49], a);
     for (int i = 0; i < 50; ++i) {
       EXPECT_NEAR(R.hi[i], a * (1.0 - std::pow(1.0 - (i + 1) / 50.0, 1.5)), 1e-15 * a);
-      if (i > 0) EXPECT_EQ(R.lo[i], R.hi[i - 1]);
+      if (i > 0) {
+        EXPECT_EQ(R.lo[i], R.hi[i - 1]);
+      }
       EXPECT_GT(R.r[i], R.lo[i]);
       EXPECT_LT(R.r[i], R.hi[i]);
       EXPECT_GT(R.P[i], 0.0);
