@@ -14,6 +14,9 @@ cmake -S . -B build-check -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RE
 cmake --build build-check -j"$(nproc)" >/dev/null
 built=$(date +%s)
 cd build-check
+# Left out: the plot script (Python), and the two cases that run the program under `ulimit -v`:
+# AddressSanitizer reserves terabytes of address space at start, which such a limit refuses.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest -L unit -E plot_smoke --output-on-failure -j"$(nproc)"
+  ctest -L unit -E 'plot_smoke|BadInput.LeadingCommaDoesNotHang|BadInput.DenseGridTooLargeForMemory' \
+  --output-on-failure -j"$(nproc)"
 echo "check: sanitizer build $((built - start)) s, its unit tests $(($(date +%s) - built)) s"
