@@ -99,7 +99,12 @@ TEST(RunReport, GrossSlipUnderMomentControl) {
   EXPECT_EQ(message.rfind("gross slip at step 8: ", 0), 0u) << message;
   const std::string kept = "kept 8 of 10 steps in " + r.h5 + " and " + r.csv;
   EXPECT_NE(message.find(kept), std::string::npos) << message;
-  EXPECT_EQ(r.err, "torslip: " + message + "\n");
+  // Said at the start (a warning naming the step), then at the stop.
+  EXPECT_EQ(
+      r.err.rfind("torslip: warning: " + scene + ":11:7: key 'history.segments[0]': step 8 (segment 0)", 0),
+      0u)
+      << r.err;
+  EXPECT_TRUE(r.err.ends_with("\ntorslip: " + message + "\n")) << r.err;
   EXPECT_EQ(torslip::testing::shape(f, "/series/M"), std::vector<hsize_t>{8});
   EXPECT_EQ(csv_rows(r.csv), 8);
   std::printf("[run_report] gross slip: %s\n", message.c_str());
@@ -115,7 +120,8 @@ TEST(RunReport, SolverFailure) {
   const std::string message = text(f, "message");
   EXPECT_EQ(message.rfind("solver failed at step 0 ", 0), 0u) << message;
   EXPECT_NE(message.find("kept 0 of 2 steps in " + r.h5 + " and " + r.csv), std::string::npos) << message;
-  EXPECT_EQ(r.err, "torslip: " + message + "\n");
+  // After the warning that its 6 elements across do not resolve the contact.
+  EXPECT_TRUE(r.err.ends_with("a larger grid.n)\ntorslip: " + message + "\n")) << r.err;
   EXPECT_EQ(torslip::testing::shape(f, "/series/M"), std::vector<hsize_t>{0});
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -220,6 +221,52 @@ void store_elements(const std::vector<Element>& elements, const std::vector<Regi
   }
 }
 
+// The element side that puts min_resolved_across elements across the box's smaller side.
+double resolving_h(const Box& b) {
+  return std::min(b.xmax - b.xmin, b.ymax - b.ymin) / static_cast<double>(min_resolved_across);
+}
+
+std::string grid_in_words(const GridConfig& grid, double h) {
+  std::ostringstream w;
+  w << std::setprecision(3);
+  if (grid.h > 0.0)
+    w << "grid.h = " << h << " m";
+  else
+    w << "grid.n = " << grid.n << " (h = " << h << " m)";
+  return w.str();
+}
+
+// A region that owns no element is refused: its load and friction would go to a neighbour's
+// element.
+void check_own_elements(const std::vector<RegionGeometry>& geo, const GridConfig& grid,
+                        const ContactGrid& g) {
+  std::vector<int> owned(geo.size(), 0);
+  for (int k = 0; k < g.size(); ++k) ++owned[g.region[k]];
+  for (std::size_t j = 0; j < geo.size(); ++j) {
+    if (owned[j] > 0) continue;
+    std::ostringstream m;
+    m << std::setprecision(3) << grid_in_words(grid, g.h) << " gives " << region_key(j)
+      << " no element of its own (its load and friction would be merged into a neighbour's element); h <= "
+      << resolving_h(geo[j].box()) << " m resolves it with " << min_resolved_across << " elements across";
+    throw InputError(grid.mark, "grid", m.str());
+  }
+}
+
+// A scene whose contact is one element is refused: it carries no moment.
+void check_several_elements(const std::vector<RegionConfig>& regions, const GridConfig& grid,
+                            const ContactGrid& g) {
+  if (g.size() > 1) return;
+  std::vector<RegionGeometry> geo;
+  for (std::size_t j = 0; j < regions.size(); ++j) geo.emplace_back(regions[j], j);
+  const Box all = bounding_box(geo);
+  std::ostringstream m;
+  m << std::setprecision(3) << grid_in_words(grid, g.h) << " puts the whole contact ("
+    << std::max(all.xmax - all.xmin, all.ymax - all.ymin)
+    << " m across) into 1 element, which carries no moment; h <= " << resolving_h(all) << " m gives it "
+    << min_resolved_across << " elements across";
+  throw InputError(grid.mark, "grid", m.str());
+}
+
 }  // namespace
 
 ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfig& grid,
@@ -234,11 +281,17 @@ ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfi
   if (elements.empty())
     throw InputError(regions[0].mark, "contact", "no lattice cell carries a normal force");
   store_elements(elements, regions, default_friction, g);
+  // Regions that share a cell keep only their larger part's element: refused if one keeps none
+  // (one element for all is refused by the scene's build_grid, with the h the contact needs).
+  if (regions.size() > 1 && g.size() > 1) check_own_elements(geo, grid, g);
   return g;
 }
 
 ContactGrid build_grid(const SceneConfig& scene) {
-  return build_grid(contact_regions(scene), scene.grid, scene.friction.value_or(0.0));
+  const std::vector<RegionConfig> regions = contact_regions(scene);
+  ContactGrid g = build_grid(regions, scene.grid, scene.friction.value_or(0.0));
+  check_several_elements(regions, scene.grid, g);
+  return g;
 }
 
 }  // namespace torslip

@@ -58,8 +58,13 @@ void expand(const SegmentConfig& s, int segment, double& current, std::vector<Ta
       break;
     }
     case SegmentConfig::Kind::table:
-    case SegmentConfig::Kind::file:
       for (double v : s.values) push(v);
+      break;
+    case SegmentConfig::Kind::file:
+      for (std::size_t i = 0; i < s.values.size(); ++i) {
+        push(s.values[i]);
+        if (!s.record_times.empty()) out.back().time = s.record_times[i];
+      }
       break;
     case SegmentConfig::Kind::repeat:
       for (int t = 0; t < s.times; ++t)
@@ -68,7 +73,15 @@ void expand(const SegmentConfig& s, int segment, double& current, std::vector<Ta
   }
 }
 
+bool has_times(const std::vector<SegmentConfig>& segments) {
+  for (const SegmentConfig& s : segments)
+    if (!s.record_times.empty() || has_times(s.segments)) return true;
+  return false;
+}
+
 }  // namespace
+
+bool history_has_times(const HistoryConfig& history) { return has_times(history.segments); }
 
 std::vector<Target> expand_history(const HistoryConfig& history) {
   std::vector<Target> targets;

@@ -1,6 +1,7 @@
-// History files: plain (one number per line) or CSV with a `value` column (history_file.hpp).
+// History files: one number per line, or a table with or without a header (history_file.hpp).
 #include "history_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -12,9 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A bad line of the history file, at its own FILE:LINE:COLUMN.
-[[noreturn]] void bad_line(const std::string& name, int line, int column, const std::string& what) {
-  throw InputError(Mark{name, line, column}, "value", what);
+// A bad line of the history file, at its own FILE:LINE:COLUMN, under the key of its column.
+[[noreturn]] void bad_line(const std::string& name, int line, int column, const std::string& key,
+                           const std::string& what) {
+  throw InputError(Mark{name, line, column}, key, what);
 }
 
 std::string_view unquoted(std::string_view field) {
@@ -38,88 +40,155 @@ std::ifstream open_history_file(const Reader& r, const Node& path_node, const st
   return in;
 }
 
-// The index of the column named `value` in a CSV header row, if it has one.
-std::optional<std::size_t> value_column_of(const std::string& header) {
-  std::size_t column = 0, start = 0;
-  while (true) {
-    const std::size_t comma = header.find(',', start);
-    const std::string_view field = unquoted(trim(std::string_view(header).substr(
-        start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (field == "value") return column;
-    if (comma == std::string::npos) return std::nullopt;
-    start = comma + 1;
-    ++column;
-  }
+// One field of a row: its text (trimmed, unquoted) and its 1-based column in the line.
+struct Field {
+  std::string_view text;
+  int column = 1;
+};
+
+// The separator of a table, from its first row: a comma, else a semicolon, else a tab; ' ' means
+// runs of blanks.
+char separator_of(std::string_view row) {
+  for (char c : {',', ';', '\t'})
+    if (row.find(c) != std::string_view::npos) return c;
+  return ' ';
 }
 
-// The number in the `value` field of a CSV row.
-double csv_value(const std::string& name, const std::string& line, int lineno, int first_column,
-                 std::size_t value_column) {
+std::vector<Field> split(std::string_view line, char sep) {
+  std::vector<Field> fields;
   std::size_t start = 0;
-  for (std::size_t c = 0; c < value_column; ++c) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string::npos) {
-      bad_line(name, lineno, first_column,
-               "the row has " + std::to_string(c + 1) + " column(s); 'value' is column " +
-                   std::to_string(value_column + 1));
+  while (start <= line.size()) {
+    if (sep == ' ') {
+      while (start < line.size() && (line[start] == ' ' || line[start] == '\t')) ++start;
+      if (start == line.size()) break;
     }
-    start = comma + 1;
+    std::size_t end = sep == ' ' ? line.find_first_of(" \t", start) : line.find(sep, start);
+    if (end == std::string_view::npos) end = line.size();
+    const std::string_view raw = line.substr(start, end - start);
+    const std::string_view trimmed = trim(raw);
+    const int column = static_cast<int>(start + (trimmed.empty() ? 0 : trimmed.data() - raw.data())) + 1;
+    fields.push_back({unquoted(trimmed), column});
+    if (end == line.size()) break;
+    start = end + 1;
   }
-  const std::size_t comma = line.find(',', start);
-  const std::string_view raw =
-      std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-  const std::string_view trimmed = trim(raw);
-  const int column = static_cast<int>(start + (raw.empty() ? 0 : trimmed.data() - raw.data())) + 1;
-  const std::string_view field = unquoted(trimmed);
-  const auto v = parse_number(field);
-  if (!v) bad_line(name, lineno, column, "expected a number, got '" + std::string(field) + "'");
+  return fields;
+}
+
+bool all_numbers(const std::vector<Field>& fields) {
+  return std::all_of(fields.begin(), fields.end(),
+                     [](const Field& f) { return parse_number(f.text).has_value(); });
+}
+
+// The table's shape, from its first row: separator, width and the header's names (none: empty).
+struct Layout {
+  char separator = ' ';
+  std::size_t width = 0;
+  std::vector<std::string> header;
+};
+
+std::string names_of(const std::vector<std::string>& header) {
+  std::string s;
+  for (const std::string& h : header) s += (s.empty() ? "" : ", ") + h;
+  return s;
+}
+
+// The 0-based column a choice names; fails at the choice where the file has no such column.
+std::size_t chosen_column(const Reader& r, const ColumnChoice& c, const Layout& t, const std::string& name) {
+  if (c.index > 0) {
+    if (static_cast<std::size_t>(c.index) > t.width)
+      r.fail(c.node, c.key,
+             "the history file '" + name + "' has " + std::to_string(t.width) +
+                 " column(s); there is no column " + std::to_string(c.index));
+    return static_cast<std::size_t>(c.index - 1);
+  }
+  if (t.header.empty())
+    r.fail(c.node, c.key,
+           "the history file '" + name + "' has no header row to find '" + c.name +
+               "' in: choose the column by its index (1 to " + std::to_string(t.width) + ")");
+  const auto at = std::find(t.header.begin(), t.header.end(), c.name);
+  if (at == t.header.end())
+    r.fail(c.node, c.key, unknown_message("column of '" + name + "'", c.name, t.header));
+  return static_cast<std::size_t>(at - t.header.begin());
+}
+
+// The value column when the scene chooses none: `value` in the header, else the only column.
+std::size_t default_column(const Layout& t, const std::string& name, int header_line) {
+  const auto at = std::find(t.header.begin(), t.header.end(), "value");
+  if (at != t.header.end()) return static_cast<std::size_t>(at - t.header.begin());
+  if (t.width == 1) return 0;
+  const std::string what =
+      t.header.empty()
+          ? "the file has " + std::to_string(t.width) + " columns and no header"
+          : "the header names the columns " + names_of(t.header) + ", none of them a column named 'value'";
+  bad_line(name, header_line, 1, "value",
+           what + ": choose one with the file segment's `column:` key (a header name or a 1-based index)");
+}
+
+// The number in field `column` of a row whose width the layout fixes.
+double cell(const std::vector<Field>& row, std::size_t column, const Layout& t, const std::string& name,
+            int lineno, int first_column, const std::string& key) {
+  if (row.size() != t.width)
+    bad_line(name, lineno, first_column, key,
+             "the row has " + std::to_string(row.size()) + " column(s), the " +
+                 (t.header.empty() ? "first row " : "header ") + std::to_string(t.width));
+  const auto v = parse_number(row[column].text);
+  if (!v) {
+    const std::string got = "'" + std::string(row[column].text) + "'";
+    bad_line(name, lineno, row[column].column, key,
+             t.width == 1 ? "expected one number per line, got " + got : "expected a number, got " + got);
+  }
   return *v;
 }
 
 }  // namespace
 
-std::vector<double> read_history_file(const Reader& r, const Node& path_node, const std::string& key,
-                                      const std::string& written) {
+HistoryRecord read_history_file(const Reader& r, const Node& path_node, const std::string& key,
+                                const std::string& written, const ColumnChoice& value,
+                                const ColumnChoice& time) {
   fs::path file = written;
   if (file.is_relative()) file = (r.base_dir() / file).lexically_normal();
   const std::string name = file.string();
   std::ifstream in = open_history_file(r, path_node, key, file);
 
-  std::vector<double> values;
-  // The first line with content decides: a number makes the file plain, else it is the CSV header.
-  enum class Format { unknown, plain, csv } format = Format::unknown;
-  std::size_t value_column = 0;
+  HistoryRecord record;
+  std::optional<Layout> layout;  // from the first line with content
+  std::size_t value_at = 0, time_at = 0;
   std::string line;
   for (int lineno = 1; std::getline(in, line); ++lineno) {
     if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
     const std::string_view content = trim(line);
     if (content.empty() || content.front() == '#') continue;
     const int first_column = static_cast<int>(content.data() - line.data()) + 1;
-    if (format == Format::unknown && !parse_number(content)) {
-      const auto column = value_column_of(line);
-      if (!column) {
-        bad_line(name, lineno, first_column,
-                 "expected a number, or a CSV header with a column named 'value'; got '" +
-                     std::string(content) + "'");
+    if (!layout) {
+      layout = Layout{separator_of(content), 0, {}};
+      const std::vector<Field> first = split(content, layout->separator);
+      layout->width = first.size();
+      const bool header = !all_numbers(first);
+      if (header)
+        for (const Field& f : first) layout->header.emplace_back(f.text);
+      value_at =
+          value.given() ? chosen_column(r, value, *layout, name) : default_column(*layout, name, lineno);
+      if (time.given()) time_at = chosen_column(r, time, *layout, name);
+      if (!layout->header.empty()) {
+        record.value_column = layout->header[value_at];
+        if (time.given()) record.time_column = layout->header[time_at];
       }
-      value_column = *column;
-      format = Format::csv;
-      continue;
+      if (header) continue;
     }
-    if (format == Format::unknown) format = Format::plain;
-    if (format == Format::plain) {
-      const auto v = parse_number(content);
-      if (!v)
-        bad_line(name, lineno, first_column,
-                 "expected one number per line, got '" + std::string(content) + "'");
-      values.push_back(*v);
-    } else {
-      values.push_back(csv_value(name, line, lineno, first_column, value_column));
-    }
+    std::vector<Field> row = split(content, layout->separator);
+    for (Field& f : row) f.column += first_column - 1;
+    record.values.push_back(cell(row, value_at, *layout, name, lineno, first_column, "value"));
+    if (!time.given()) continue;
+    const double t = cell(row, time_at, *layout, name, lineno, first_column, "time");
+    if (!record.times.empty() && t < record.times.back())
+      bad_line(name, lineno, row[time_at].column, "time",
+               "the time goes back, from " + std::to_string(record.times.back()) + " s to " +
+                   std::to_string(t) + " s");
+    record.times.push_back(t);
   }
   if (in.bad()) r.fail(path_node, key, "error while reading the history file '" + name + "'");
-  if (values.empty()) r.fail(path_node, key, "the history file '" + name + "' holds no values");
-  return values;
+  if (record.values.empty()) r.fail(path_node, key, "the history file '" + name + "' holds no values");
+  return record;
 }
 
 }  // namespace torslip::input

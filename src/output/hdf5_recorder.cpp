@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -237,6 +238,31 @@ void Hdf5Recorder::set_attribute(const std::string& name, const std::string& val
   if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
   const DeferStopSignals defer;
   write_string_attribute(m.file.get(), name, value, m.path);
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
+}
+
+void Hdf5Recorder::write_dataset(const std::string& group, const std::string& name,
+                                 const std::vector<double>& values, const std::string& units,
+                                 const std::vector<std::pair<std::string, std::string>>& group_attributes) {
+  Impl& m = *impl_;
+  if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
+  const DeferStopSignals defer;
+  // Each level of the group's path opened, or made where it is missing.
+  Handle g;
+  std::string level;
+  for (std::size_t from = 0; from <= group.size();) {
+    const std::size_t to = std::min(group.find('/', from), group.size());
+    level += (level.empty() ? "" : "/") + group.substr(from, to - from);
+    const std::string what = "group /" + level;
+    const htri_t exists = H5Lexists(m.file.get(), level.c_str(), H5P_DEFAULT);
+    if (exists < 0) fail(m.path, what);
+    g = exists > 0 ? check(H5Gopen2(m.file.get(), level.c_str(), H5P_DEFAULT), H5Gclose, m.path, what)
+                   : check(H5Gcreate2(m.file.get(), level.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                           H5Gclose, m.path, what);
+    from = to + 1;
+  }
+  for (const auto& [key, value] : group_attributes) write_string_attribute(g.get(), key, value, m.path);
+  write_vector(g.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size(), units, m.path);
   check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
 }
 

@@ -35,9 +35,9 @@ std::string output_path(const std::string& option, const std::string& from_scene
   return (std::filesystem::path("outputs") / p.stem()).string() + ext;
 }
 
-// The series of both files, one value per step (docs/OUTPUT.md); gross_slip under twist control
-// only, last so that the other columns keep their places.
-std::vector<Column> series_columns(int n_regions, Control control) {
+// The series of both files, one value per step (docs/OUTPUT.md); time where a history file gives
+// times, gross_slip under twist control, last so that the other columns keep their places.
+std::vector<Column> series_columns(int n_regions, Control control, bool times) {
   std::vector<Column> columns = {{"step", true, "1"},
                                  {"segment", true, "1"},
                                  {"M", false, "N*m"},
@@ -55,6 +55,7 @@ std::vector<Column> series_columns(int n_regions, Control control) {
   columns.push_back({"substeps", true, "1"});
   columns.push_back({"residual", false, "1"});
   columns.push_back({"wall_time", false, "s"});
+  if (times) columns.push_back({"time", false, "s"});
   if (control == Control::twist) columns.push_back({"gross_slip", true, "1"});
   return columns;
 }
@@ -77,9 +78,9 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
   return left_out;
 }
 
-// The HDF5 file's text attributes on "/": the scene, the program and how this run solved it
-// (the numbers are written by write_number_attributes). The status stays `running` until the
-// run ends, so a file whose writer was killed says so.
+// The HDF5 file's text attributes on "/": the scene, the program, how this run solved it and
+// the scene's warnings, one per line (the numbers are written by write_number_attributes). The status stays
+// `running` until the run ends, so a file whose writer was killed says so.
 Attributes run_attributes(const SceneConfig& scene, const Simulation& sim,
                           const std::vector<std::string>& left_out) {
   const bool axisym = sim.method() == Method::axisym;
@@ -102,6 +103,9 @@ Attributes run_attributes(const SceneConfig& scene, const Simulation& sim,
   std::string left_out_text;
   for (const std::string& l : left_out) left_out_text += (left_out_text.empty() ? "" : "; ") + l;
   attrs.push_back({"left_out", left_out_text.empty() ? "nothing" : left_out_text});
+  std::string warnings;
+  for (const std::string& w : sim.warnings()) warnings += (warnings.empty() ? "" : "\n") + w;
+  attrs.push_back({"warnings", warnings});
   attrs.push_back({"status", "running"});
   attrs.push_back({"message", ""});
   return attrs;
@@ -111,6 +115,20 @@ Attributes run_attributes(const SceneConfig& scene, const Simulation& sim,
 void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim) {
   hdf5.set_number_attribute("max_moment", sim.max_moment());
   if (sim.method() == Method::axisym) hdf5.set_integer_attribute("rings", sim.grid().size());
+}
+
+// Each history file's values as read (and its times), /records/<k> for the k-th file segment of
+// the scene in the order written (inside a repeat: once).
+void write_records(Hdf5Recorder& hdf5, const std::vector<SegmentConfig>& segments, const std::string& units,
+                   int& k) {
+  for (const SegmentConfig& s : segments) {
+    if (s.kind == SegmentConfig::Kind::repeat) write_records(hdf5, s.segments, units, k);
+    if (s.kind != SegmentConfig::Kind::file) continue;
+    const std::string group = "records/" + std::to_string(k++);
+    hdf5.write_dataset(group, "value", s.values, units,
+                       {{"path", s.path}, {"value_column", s.value_column}, {"time_column", s.time_column}});
+    if (!s.record_times.empty()) hdf5.write_dataset(group, "time", s.record_times, "s");
+  }
 }
 
 // Opens one output file; a path from the scene that cannot be written is bad input at its key.
@@ -163,6 +181,7 @@ class StepRecorder {
         hdf5_(hdf5),
         csv_(csv),
         report_(report),
+        times_(history_has_times(scene.history)),
         n_regions_(static_cast<int>(grid.region_area.size())),
         total_area_(grid.area.sum()),
         traction_(2 * grid.size()),
@@ -173,6 +192,7 @@ class StepRecorder {
     const ContactState& state = *d.state;
     const bool gross_slip = every_element_slips(state);
     std::vector<double> row = series_row(d);
+    if (times_) row.push_back(d.target.time);
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
@@ -226,6 +246,7 @@ class StepRecorder {
   Hdf5Recorder& hdf5_;
   CsvRecorder& csv_;
   RunReport& report_;
+  const bool times_;  // the series has a time column
   const int n_regions_;
   const double total_area_;
   Eigen::VectorXd traction_;
@@ -296,8 +317,8 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const std::vector<Column> columns =
-      series_columns(static_cast<int>(grid.region_area.size()), scene.history.control);
+  const std::vector<Column> columns = series_columns(static_cast<int>(grid.region_area.size()),
+                                                     scene.history.control, history_has_times(scene.history));
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
@@ -307,12 +328,16 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
         write_number_attributes(*rec, sim);
+        int record = 0;
+        write_records(*rec, scene.history.segments, scene.history.control == Control::moment ? "N*m" : "rad",
+                      record);
         return rec;
       },
       opt.hdf5_path.empty() && !scene.output.file.empty(), scene.output.file_mark, "output.file");
   std::unique_ptr<CsvRecorder> csv_rec =
       open_output([&] { return std::make_unique<CsvRecorder>(csv, columns); },
                   opt.csv_path.empty() && !scene.output.csv.empty(), scene.output.csv_mark, "output.csv");
+  for (const std::string& w : sim.warnings()) err << "torslip: warning: " << w << "\n";
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
   RunReport report(scene, opt, log, sim.targets().size());

@@ -15,6 +15,7 @@
 #include "torslip/history/history.hpp"
 #include "torslip/input/solver_choice.hpp"
 #include "torslip/reference/scene_reference.hpp"
+#include "torslip/run/scene_checks.hpp"
 #include "torslip/solvers/axisym.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
@@ -106,6 +107,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     set_up_grid_solver(compliance);
   }
   state_ = ContactState::unloaded(grid_.size());
+  warnings_ = scene_warnings(scene_, grid_, targets_);
+  if (auto notice = beyond_capacity(scene_, targets_, max_moment_)) warnings_.push_back(*notice);
   setup_time_ = std::chrono::duration<double>(clock::now() - t0).count();
 }
 

@@ -32,9 +32,15 @@ struct ContactGrid {
   std::vector<double> region_area, region_load;
 };
 
+// Elements across a region's smaller side that the refusals below suggest (the stick and slip
+// zones of a region under about 10 elements across are not resolved: torslip/run/scene_checks.hpp).
+inline constexpr int min_resolved_across = 10;
+
 // Builds the grid: h from grid.h, or (larger extent of the regions' bounding box)/grid.n.
 // Throws InputError (naming the region's mark) for overlapping regions or an empty contact, and
-// (at grid) for a lattice that would not fit in memory (torslip/common/memory.hpp).
+// (at grid) for a lattice that would not fit in memory (torslip/common/memory.hpp) and a region
+// that owns no element; the scene's grid also for a contact of one element, which carries no
+// moment (both with the h that would resolve them).
 ContactGrid build_grid(const SceneConfig& scene);
 ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfig& grid,
                        double default_friction);

@@ -78,7 +78,9 @@ struct SegmentConfig {
   double growth = 1.0;  // cycle: amplitude factor from one cycle to the next (1: constant)
   // table, file: the values, one step each (file: read at parse time)
   std::vector<double> values;
-  std::string path;  // file, as written in the scene (resolved against the scene's folder)
+  std::string path;                  // file, as written in the scene (resolved against the scene's folder)
+  std::vector<double> record_times;  // file: the time column's values (s), when `time` is given
+  std::string value_column, time_column;  // file: the header's names of those columns ("" without one)
   // repeat
   int times = 0;
   std::vector<SegmentConfig> segments;

@@ -42,6 +42,11 @@ class Hdf5Recorder {
   void set_attribute(const std::string& name, const std::string& value);
   void set_number_attribute(const std::string& name, double value);
   void set_integer_attribute(const std::string& name, std::int64_t value);
+  // A float64 dataset /<group>/<name> written whole (the group made where it is missing), with a
+  // units attribute unless `units` is empty, and text attributes on the group.
+  void write_dataset(const std::string& group, const std::string& name, const std::vector<double>& values,
+                     const std::string& units,
+                     const std::vector<std::pair<std::string, std::string>>& group_attributes = {});
   void close();
 
  private:

@@ -78,6 +78,9 @@ class Simulation {
   // min_c Σ g_k |x_k − c| on the grid, Σ over the rings of bound_i m_i about the circle's centre.
   double max_moment() const { return max_moment_; }
   const Eigen::Vector2d& gross_slip_centre() const { return gross_slip_centre_; }
+  // What is doubtful about the scene, found before the first step (torslip/run/scene_checks.hpp):
+  // each a "FILE:LINE:COLUMN: key 'k': ..." line; empty when nothing is.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
@@ -99,6 +102,7 @@ class Simulation {
   double max_moment_ = 0.0;
   Eigen::Vector2d gross_slip_centre_ = Eigen::Vector2d::Zero();
   std::vector<Target> targets_;
+  std::vector<std::string> warnings_;
   ContactState state_;
   double setup_time_ = 0.0;
   std::string operator_name_;
