@@ -9,7 +9,7 @@ grid: {n: 16}
 history:
   control: moment
   segments:
-    - file: {path: histories/measured.csv}   # relative to this scene file's folder
+    - file: {path: histories/measured.csv, column: value, time: time}   # relative to this scene file's folder
 solver: {method: cone, tolerance: 1.0e-10}
 output:
   file: outputs/measured_history.h5

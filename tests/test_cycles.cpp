@@ -7,6 +7,7 @@
 
 #include "cli_runner.hpp"
 #include "torslip/analysis/cycles.hpp"
+#include "torslip/analysis/run_cycles.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/output/run_file.hpp"
 #include "torslip/reference/closed_forms.hpp"
@@ -54,8 +55,9 @@ TEST(Rainflow, TurningPointsSkipRampsAndTakePlateausAtTheirStart) {
   EXPECT_TRUE(rainflow({1.0, 1.0, 1.0}).empty());
 }
 
-TEST(CycleTable, EnergyOfAFullCycleRunsToWhereTheLoopCloses) {
-  // Dissipation growing by 1 J per sample: the cycle 1 → 3 closes at sample 3.4, so 1.4 J.
+TEST(CycleTable, EnergyOfAFullCycleIsTwiceItsFirstBranch) {
+  // Dissipation growing by 1 J per sample: the cycle 1 → 3 (samples 2 → 3) closes at sample 3.4;
+  // its first branch dissipates 1 J, its return as much by Masing's rule: 2 J.
   LoopSeries s;
   s.drive = s.M = {0, 4, 1, 3, -2, 2};
   s.twist = {0, 2, 0.5, 1.5, -1, 1};
@@ -63,7 +65,7 @@ TEST(CycleTable, EnergyOfAFullCycleRunsToWhereTheLoopCloses) {
   s.stick_fraction = {1, 0.5, 0.9, 0.8, 0.2, 0.6};
   const auto rows = cycle_table(s);
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_NEAR(rows[0].energy, 1.4, 1e-15);
+  EXPECT_EQ(rows[0].energy, 2.0);
   EXPECT_DOUBLE_EQ(rows[0].stiffness, 2.0);
   EXPECT_EQ(rows[0].min_stick_fraction, 0.2);  // the loop reaches sample 4 before it closes
   EXPECT_EQ(rows[1].energy, 1.0);              // half cycle 0 → 4: samples 0 to 1
@@ -92,17 +94,7 @@ TEST(CycleTable, DeresiewiczLoopEnergyAgainstMasing) {
   const double M_star = scene.history.segments[0].amplitude;
   const double W_ref = reference::cycle_dissipation(ref->virgin_twist, M_star);
 
-  const RunFile run = read_run_file(h5);
-  LoopSeries s;
-  auto start = [](double v0, const std::vector<double>& v) {
-    std::vector<double> out{v0};
-    out.insert(out.end(), v.begin(), v.end());
-    return out;
-  };
-  s.drive = s.M = start(0, run.series.at("M"));
-  s.twist = start(0, run.series.at("twist"));
-  s.dissipation = start(0, run.series.at("dissipation"));
-  s.stick_fraction = start(1, run.series.at("stick_fraction"));
+  const LoopSeries s = loop_series(read_run_file(h5), false);
   int checked = 0;
   for (const CycleRow& r : cycle_table(s)) {
     if (std::abs(r.moment_range - 2 * M_star) > 1e-9 * M_star) continue;

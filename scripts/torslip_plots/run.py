@@ -79,6 +79,8 @@ class Run:
             self.fields = _datasets(h["fields"]) if "fields" in h else {}
             attrs = dict(h.attrs)
             self.reference = Reference(h["reference"]) if "reference" in h else None
+            # the rainflow cycle table torslip writes when a run ends (docs/OUTPUT.md, "Cycle table")
+            self.cycles = _datasets(h["cycles"]) if "cycles" in h else None
         self.control = (_attr(attrs, "control") or "").strip().lower() or "moment"
         self.solver = _attr(attrs, "solver", "")
         self.max_moment = number(_attr(attrs, "max_moment"))

@@ -151,6 +151,17 @@ def _cycle_energies(run, cyc):
     return map(np.asarray, (amp, W, loop, closed))
 
 
+def _rainflow_energies(run):
+    """Amplitude (half the moment range) and energy of each full rainflow cycle of /cycles, or None."""
+    c = run.cycles
+    if not c or "count" not in c:
+        return None
+    full = c["count"] == 1.0
+    if not full.any():
+        return None
+    return 0.5 * c["moment_range"][full], c["energy"][full]
+
+
 def _label_cycles(ax, amp, W):
     groups = []                        # cycles that fall on the same point share one label
     for k in range(len(amp)):
@@ -193,18 +204,29 @@ def plot_dissipation(run, outdir):
     s = run.series
     if "dissipation" not in s:
         return note(f"{run.stem}: no dissipation series, dissipation skipped")
-    cyc = cycles(run)
-    if not cyc:
-        return note(f"{run.stem}: no complete cycle (positive peak to positive peak), dissipation skipped")
-    amp, W, loop, closed = _cycle_energies(run, cyc)
+    rainflow = _rainflow_energies(run)
+    if rainflow is not None:
+        # Rainflow's full cycles close on themselves: a noisy record's small loops inside large ones
+        # count as cycles of their own, each with the energy of its own closed loop.
+        amp, W = rainflow
+        closed = np.ones(len(amp), dtype=bool)
+        loop = np.full(len(amp), np.nan)
+    else:
+        cyc = cycles(run)
+        if not cyc:
+            return note(f"{run.stem}: no complete cycle (positive peak to positive peak), dissipation skipped")
+        amp, W, loop, closed = _cycle_energies(run, cyc)
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    if closed.any():
+    if rainflow is not None:
+        ax.plot(amp, W, "o", color="tab:blue", ms=6, label="dissipation per full rainflow cycle (/cycles)")
+    elif closed.any():
         ax.plot(amp[closed], W[closed], "o", color="tab:blue", ms=6, label="dissipation per closed ±M* cycle")
         ax.plot(amp[closed], loop[closed], "D", mfc="none", color="tab:red", ms=8, label="loop area ∮ M d(twist)")
     if (~closed).any():
         ax.plot(amp[~closed], W[~closed], "o", mfc="none", color="0.5", ms=5,
                 label="dissipation, other peak-to-peak cycles")
-    _label_cycles(ax, amp, W)
+    if rainflow is None:
+        _label_cycles(ax, amp, W)
     positive = W > 0
     logscale = positive.any() and amp[positive].max() > 1.5 * amp[positive].min()
     text, ref_max = [], 0.0
@@ -221,16 +243,17 @@ def plot_dissipation(run, outdir):
         lo = amp[positive].min() / 1.3
         ax.set_xlim(lo, top * 1.05)
         ymin = W[positive].min() / 3
-        ax.set_ylim(ymin, max(W.max(), loop.max()) * 3)
+        ax.set_ylim(ymin, np.nanmax(np.concatenate([W, loop])) * 3)
     else:
         ax.set_xlim(0, top * 1.02)
-        ax.set_ylim(0, 1.15 * max(W.max(), loop.max(), ref_max))
+        ax.set_ylim(0, 1.15 * max(np.nanmax(np.concatenate([W, loop])), ref_max))
     ax.set_xlabel("amplitude M* = half peak-to-peak of M (N·m)")
     ax.set_ylabel("energy per cycle (J)")
     ax.legend(fontsize=8, loc="upper left")
     if text:
         ax.set_title("\n".join(textwrap.wrap("; ".join(text), 80)), fontsize=8)
-    suptitle(fig, run, "dissipation per cycle (positive peak to positive peak of the "
+    how = "rainflow cycles" if rainflow is not None else "positive peak to positive peak"
+    suptitle(fig, run, f"dissipation per cycle ({how} of the "
              + ("twist" if run.control == "twist" else "moment") + ")")
     return save(fig, run, "dissipation", outdir)
 

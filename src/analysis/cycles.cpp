@@ -78,15 +78,6 @@ std::vector<RainflowRange> rainflow(const std::vector<double>& x) {
   return out;
 }
 
-namespace {
-
-// The value of v at the fraction `fraction` of the interval from sample i − 1 to sample i.
-double at(const std::vector<double>& v, std::size_t i, double fraction) {
-  return v[i - 1] + fraction * (v[i] - v[i - 1]);
-}
-
-}  // namespace
-
 std::vector<CycleRow> cycle_table(const LoopSeries& s) {
   std::vector<CycleRow> rows;
   for (const RainflowRange& c : rainflow(s.drive)) {
@@ -97,11 +88,13 @@ std::vector<CycleRow> cycle_table(const LoopSeries& s) {
     row.twist_range = std::abs(s.twist[c.to] - s.twist[c.from]);
     row.stiffness =
         row.twist_range > 0.0 ? row.moment_range / row.twist_range : std::numeric_limits<double>::quiet_NaN();
-    // A full cycle's loop runs from `from` through `to` and back to the level of `from`.
+    // A full cycle's loop runs from `from` through `to` and back to the level of `from`. By
+    // Masing's rule its return branch is its first branch turned by a half turn, so it dissipates
+    // as much: the loop's energy is twice the first branch's, which the steps resolve, where the
+    // return usually ends inside a step that runs on far past it (a noisy record's small loops).
     const bool closed = c.count == 1.0 && c.close < s.drive.size();
-    const double end_dissipation =
-        closed ? at(s.dissipation, c.close, c.close_fraction) : s.dissipation[c.to];
-    row.energy = end_dissipation - s.dissipation[c.from];
+    const double branch = s.dissipation[c.to] - s.dissipation[c.from];
+    row.energy = closed ? 2.0 * branch : branch;
     const std::size_t last = closed ? c.close : c.to;
     row.min_stick_fraction =
         *std::min_element(s.stick_fraction.begin() + c.from, s.stick_fraction.begin() + last + 1);

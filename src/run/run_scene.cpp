@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "run_report.hpp"
+#include "torslip/analysis/run_cycles.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -362,6 +363,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
                " steps in " + h5 + " and " + csv;
   close_files(*hdf5, *csv_rec, status_name(status), message);
   write_reference_group(h5, scene, sim.targets());
+  write_cycles_group(h5, scene.history.control == Control::twist);
   if (status != RunStatus::done) {
     err << "torslip: " << message << "\n";
     return status;
