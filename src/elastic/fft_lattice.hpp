@@ -38,16 +38,18 @@ struct FftWorkspace {
     return reinterpret_cast<fftw_complex*>(buf + component * dist);
   }
   double* real(int component) const { return buf + component * dist; }
-  // Forward transform of both components; rows sy.. must hold zeros (all rows: every_row).
-  void forward(bool every_row = false) const {
-    for (int c = 0; c < 2; ++c) {
+  // Forward transform of both components (the first `components`); rows sy.. must hold zeros (all
+  // rows: every_row).
+  void forward(bool every_row = false, int components = 2) const {
+    for (int c = 0; c < components; ++c) {
       fftw_execute_dft_r2c(every_row ? rows_all : rows_forward, real(c), spectrum(c));
       fftw_execute_dft(cols_forward, spectrum(c), spectrum(c));
     }
   }
-  // Inverse transform of both components, unnormalised; only rows 0..sy-1 are valid after it.
-  void inverse() const {
-    for (int c = 0; c < 2; ++c) {
+  // Inverse transform of both components (the first `components`), unnormalised; only rows
+  // 0..sy-1 are valid after it.
+  void inverse(int components = 2) const {
+    for (int c = 0; c < components; ++c) {
       fftw_execute_dft(cols_inverse, spectrum(c), spectrum(c));
       fftw_execute_dft_c2r(rows_inverse, spectrum(c), real(c));
     }

@@ -19,6 +19,7 @@
 
 #include "history_file.hpp"
 #include "polygon_checks.hpp"
+#include "profile_reader.hpp"
 #include "torslip/input/solver_choice.hpp"
 #include "yaml_reader.hpp"
 
@@ -149,8 +150,11 @@ RegionConfig read_region(const Reader& r, const Node& n, const std::string& path
 }
 
 void read_contact(const Reader& r, const Node& n, SceneConfig& scene) {
-  const Map m(r, n, "contact", {"hertz", "regions"});
-  if (exactly_one(r, m, {"hertz", "regions"}) == 0) {
+  const Map m(r, n, "contact", {"hertz", "regions", "profile"});
+  const std::size_t form = exactly_one(r, m, {"hertz", "regions", "profile"});
+  if (form == 2) {
+    scene.contact.profile = read_profile(r, m.require("profile"), m.path("profile"));
+  } else if (form == 0) {
     const Node hn = m.require("hertz");
     const Map h(r, hn, m.path("hertz"), {"R1", "R2", "P"});
     HertzConfig hz;
@@ -390,12 +394,11 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
     const Node list = *m.get("fields");
     const std::string key = m.path("fields");
     output.fields_mark = r.mark(list);
-    if (!list.IsSequence()) r.fail(list, key, "expected a list of traction, state, got " + describe(list));
+    if (!list.IsSequence())
+      r.fail(list, key, "expected a list of traction, state, pressure, got " + describe(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
-      if (r.word(list[i], item(key, i), "field", {"traction", "state"}) == 0)
-        output.traction = true;
-      else
-        output.state = true;
+      const std::size_t w = r.word(list[i], item(key, i), "field", {"traction", "state", "pressure"});
+      (w == 0 ? output.traction : w == 1 ? output.state : output.pressure) = true;
     }
   }
   if (m.has("compression")) {  // true: the default level; false (or 0): none; else a deflate level
@@ -422,9 +425,8 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   read_bodies(r, m.require("bodies"), scene);
   if (m.has("friction")) scene.friction = m.positive("friction");
   read_contact(r, m.require("contact"), scene);
-  if (scene.contact.hertz && !scene.friction) {
-    r.fail(root, "friction",
-           "missing key 'friction' (the Hertz contact takes its Coulomb coefficient from it)");
+  if ((scene.contact.hertz || scene.contact.profile) && !scene.friction) {
+    r.fail(root, "friction", "missing key 'friction' (the contact takes its Coulomb coefficient from it)");
   }
   for (std::size_t i = 0; i < scene.contact.regions.size(); ++i) {
     if (!scene.contact.regions[i].friction && !scene.friction) {

@@ -5,6 +5,8 @@ namespace torslip {
 
 std::string axisymmetric_contact_obstacle(const SceneConfig& scene) {
   if (scene.contact.hertz) return "";
+  if (scene.contact.profile)
+    return "the contact is given by surface profiles (its pressure is solved on the 2D grid)";
   const auto& regions = scene.contact.regions;
   if (regions.size() != 1)
     return "the contact has " + std::to_string(regions.size()) + " regions, not one circle";

@@ -15,6 +15,7 @@
 
 #include "run_report.hpp"
 #include "torslip/analysis/run_cycles.hpp"
+#include "torslip/normal/profile_contact.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -38,7 +39,7 @@ std::string output_path(const std::string& option, const std::string& from_scene
 
 // The series of both files, one value per step (docs/OUTPUT.md); time where a history file gives
 // times, gross_slip under twist control, last so that the other columns keep their places.
-std::vector<Column> series_columns(int n_regions, Control control, bool times) {
+std::vector<Column> series_columns(int n_regions, Control control, bool times, bool profile) {
   std::vector<Column> columns = {{"step", true, "1"},
                                  {"segment", true, "1"},
                                  {"M", false, "N*m"},
@@ -58,6 +59,7 @@ std::vector<Column> series_columns(int n_regions, Control control, bool times) {
   columns.push_back({"wall_time", false, "s"});
   if (times) columns.push_back({"time", false, "s"});
   if (control == Control::twist) columns.push_back({"gross_slip", true, "1"});
+  if (profile) columns.insert(columns.end(), {{"approach", false, "m"}, {"contact_area", false, "m^2"}});
   return columns;
 }
 
@@ -143,6 +145,19 @@ auto open_output(Make make, bool from_scene, const Mark& mark, const char* key) 
   }
 }
 
+// A profile contact's normal solve in the log: the window, the contact it found, the solve's cost.
+void print_normal_solve(std::ostream& log, const SceneConfig& scene, const ProfileContact& pc) {
+  const NormalSolution& n = pc.normal;
+  log << std::setprecision(4) << "  normal solve: window [" << pc.window.x() << ", " << pc.window.y()
+      << "] m (" << (pc.window_given ? "given" : "default") << "), " << pc.lattice.nx << " x "
+      << pc.lattice.ny << " cells; contact area " << n.contact_area << " m^2, approach " << n.approach
+      << " m, " << n.iterations << " CG iterations, residual " << std::setprecision(2) << n.residual.max()
+      << ", " << n.wall_time << " s\n";
+  const BodyConfig &b1 = scene.body1, &b2 = scene.body2;
+  if (b2.rigid || b1.E != b2.E || b1.nu != b2.nu)
+    log << "  dissimilar bodies: the coupling of the normal and tangential problems is neglected\n";
+}
+
 // The log's opening lines: the scene, its discretisation and set-up, what the run leaves out.
 void print_header(std::ostream& log, const SceneConfig& scene, const Simulation& sim,
                   const std::vector<std::string>& left_out) {
@@ -156,6 +171,7 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
     log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.targets().size() << " steps, "
         << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
         << std::setprecision(3) << sim.setup_time() << " s\n";
+  if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, scene, *pc);
   log << "  largest moment the contact can carry: " << std::setprecision(6) << sim.max_moment() << " N*m\n";
   for (const std::string& l : left_out) log << "  left out: " << l << "\n";
 }
@@ -175,9 +191,10 @@ void rotation_centre(const RigidMotion& m, double max_twist, double& xc, double&
 // both files and tells the report.
 class StepRecorder {
  public:
-  StepRecorder(const SceneConfig& scene, const ContactGrid& grid, bool rings, Hdf5Recorder& hdf5,
-               CsvRecorder& csv, RunReport& report)
+  StepRecorder(const SceneConfig& scene, const ContactGrid& grid, bool rings, const ProfileContact* profile,
+               Hdf5Recorder& hdf5, CsvRecorder& csv, RunReport& report)
       : scene_(scene),
+        profile_(profile),
         grid_(grid),
         hdf5_(hdf5),
         csv_(csv),
@@ -195,6 +212,7 @@ class StepRecorder {
     std::vector<double> row = series_row(d);
     if (times_) row.push_back(d.target.time);
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
+    if (profile_) row.insert(row.end(), {profile_->normal.approach, profile_->normal.contact_area});
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
@@ -243,6 +261,7 @@ class StepRecorder {
   }
 
   const SceneConfig& scene_;
+  const ProfileContact* profile_;  // the normal solution's series, when the contact has profiles
   const ContactGrid& grid_;
   Hdf5Recorder& hdf5_;
   CsvRecorder& csv_;
@@ -318,8 +337,9 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const std::vector<Column> columns = series_columns(static_cast<int>(grid.region_area.size()),
-                                                     scene.history.control, history_has_times(scene.history));
+  const std::vector<Column> columns =
+      series_columns(static_cast<int>(grid.region_area.size()), scene.history.control,
+                     history_has_times(scene.history), sim.profile() != nullptr);
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
@@ -329,6 +349,10 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
         write_number_attributes(*rec, sim);
+        // The load is constant: the pressure is one field for the whole run.
+        if (scene.output.pressure)
+          rec->write_dataset("fields", "pressure", {grid.pressure.data(), grid.pressure.data() + grid.size()},
+                             "Pa");
         int record = 0;
         write_records(*rec, scene.history.segments, scene.history.control == Control::moment ? "N*m" : "rad",
                       record);
@@ -342,7 +366,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
   RunReport report(scene, opt, log, sim.targets().size());
-  StepRecorder record(scene, grid, sim.method() == Method::axisym, *hdf5, *csv_rec, report);
+  StepRecorder record(scene, grid, sim.method() == Method::axisym, sim.profile(), *hdf5, *csv_rec, report);
   std::string message;
   RunStatus status = RunStatus::done;
   try {

@@ -14,6 +14,7 @@
 #include "torslip/geometry/grid.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/input/solver_choice.hpp"
+#include "torslip/normal/profile_contact.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/run/scene_checks.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -132,7 +133,12 @@ void Simulation::set_up_rings(const Compliance& compliance) {
 
 // The 2D grid, its influence operator and the contact problem on them.
 void Simulation::set_up_grid(const Compliance& compliance) {
-  grid_ = build_grid(scene_);
+  if (scene_.contact.profile) {
+    profile_ = std::make_unique<ProfileContact>(profile_contact(scene_));
+    grid_ = profile_->grid;
+  } else {
+    grid_ = build_grid(scene_);
+  }
   const OperatorKind kind = operator_kind(scene_.solver, grid_.size());
   if (kind == OperatorKind::dense) check_dense_memory(scene_, grid_.size());
   try {

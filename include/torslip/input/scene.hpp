@@ -48,9 +48,44 @@ struct RegionConfig {
   Mark mark;                       // where the region's entry starts
 };
 
+// A measured surface added to a body's shape: heights (m, towards the other body) on a regular
+// grid of `spacing` (m), row-major (x along a row), centred on the origin.
+struct HeightMapConfig {
+  std::string path;  // as written in the scene
+  double spacing = 0.0;
+  int nx = 0, ny = 0;
+  std::vector<double> heights;  // ny rows of nx values, read at parse time
+  Mark mark;
+};
+
+// One body's surface as the gap sees it: its height above the contact plane, away from the other
+// body (m), as a function of the position on the plane (docs/SCENE.md, "profile").
+struct BodyShapeConfig {
+  enum class Kind { sphere, ellipsoid, flat, punch, cone, cylinder } kind = Kind::flat;
+  double R = 0.0;             // sphere, cylinder: radius, m
+  double Rx = 0.0, Ry = 0.0;  // ellipsoid: principal radii, m (Rx along `angle`)
+  double angle = 0.0;         // ellipsoid: rad from x; cone: between its surface and the plane, rad
+  double radius = 0.0;        // punch: radius of the flat end, m
+  double edge_radius = 0.0;   // punch: radius of its rounded edge, m (0: sharp)
+  double length = 0.0;        // cylinder: length of its straight part along x, m
+  double crown_radius = 0.0;  // cylinder: radius of its crowned ends beyond it, m (0: sharp ends)
+  std::optional<HeightMapConfig> height_map;
+  Mark mark;
+};
+
+// Two bodies' surfaces pressed by P: the normal problem on the lattice gives the contact area
+// and the pressure (torslip/normal/profile_contact.hpp).
+struct ProfileConfig {
+  BodyShapeConfig body1, body2;
+  double P = 0.0;                         // normal load, N
+  std::optional<Eigen::Vector2d> window;  // full sides W, H, m, centred at the origin
+  Mark mark, window_mark;
+};
+
 struct ContactConfig {
-  std::optional<HertzConfig> hertz;  // exactly one of hertz | regions
+  std::optional<HertzConfig> hertz;  // exactly one of hertz | regions | profile
   std::vector<RegionConfig> regions;
+  std::optional<ProfileConfig> profile;
 };
 
 // Largest accepted grid.n (up to n² = 16.8 million elements already).
@@ -131,6 +166,7 @@ struct OutputConfig {
   std::string csv;                        // may be empty (no CSV output)
   bool traction = false;                  // /fields/traction
   bool state = false;                     // /fields/state
+  bool pressure = false;                  // /fields/pressure (written once: the load is constant)
   int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };

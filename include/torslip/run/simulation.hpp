@@ -15,6 +15,7 @@ namespace torslip {
 
 struct Rings;
 struct RingProblem;
+struct ProfileContact;
 
 // How a run ended. Set-up failures are exceptions (InputError, SolverError) instead; the program
 // maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
@@ -67,6 +68,8 @@ class Simulation {
   const ContactGrid& grid() const { return grid_; }
   // The 2D grid's problem; nullptr on the axisymmetric path.
   const ContactProblem* problem() const { return problem_.get(); }
+  // A profile contact's window, lattice and normal solution; nullptr for the other contacts.
+  const ProfileContact* profile() const { return profile_.get(); }
   // The rings' problem; nullptr on the 2D grid.
   const RingProblem* rings() const { return ring_problem_.get(); }
   Method method() const { return method_; }  // as resolved: never Method::automatic
@@ -93,6 +96,7 @@ class Simulation {
  private:
   SceneConfig scene_;
   ContactGrid grid_;
+  std::unique_ptr<ProfileContact> profile_;
   std::unique_ptr<InfluenceOperator> A_;
   std::unique_ptr<ContactProblem> problem_;
   std::unique_ptr<Rings> rings_;

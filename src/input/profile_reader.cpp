@@ -1,0 +1,150 @@
+// contact.profile (profile_reader.hpp): each shape's keys with their ranges, the height maps read
+// at parse time, the window.
+#include "profile_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace torslip::input {
+
+namespace {
+
+using Kind = BodyShapeConfig::Kind;
+
+const std::vector<std::string> shape_words = {"sphere", "ellipsoid", "flat", "punch", "cone", "cylinder"};
+
+// A non-negative number (the radii that may be 0: a sharp edge).
+double non_negative(const Reader& r, const Map& m, const std::string& key, double fallback) {
+  if (!m.has(key)) return fallback;
+  const Node v = m.require(key);
+  const double x = r.number(v, m.path(key));
+  if (!(x >= 0.0)) r.fail(v, m.path(key), "must be >= 0, got " + v.Scalar());
+  return x;
+}
+
+void read_shape(const Reader& r, const Node& n, const std::string& path, Kind kind, BodyShapeConfig& s) {
+  switch (kind) {
+    case Kind::sphere:
+      s.R = Map(r, n, path, {"R"}).positive("R");
+      break;
+    case Kind::ellipsoid: {
+      const Map m(r, n, path, {"Rx", "Ry", "angle"});
+      s.Rx = m.positive("Rx");
+      s.Ry = m.positive("Ry");
+      s.angle = m.number_or("angle", 0.0);
+      break;
+    }
+    case Kind::flat:
+      Map(r, n, path, {});
+      break;
+    case Kind::punch: {
+      const Map m(r, n, path, {"radius", "edge_radius"});
+      s.radius = m.positive("radius");
+      s.edge_radius = non_negative(r, m, "edge_radius", 0.0);
+      break;
+    }
+    case Kind::cone: {
+      const Map m(r, n, path, {"angle"});
+      s.angle = m.positive("angle");
+      if (!(s.angle < 0.5 * std::numbers::pi))
+        r.fail(m.require("angle"), m.path("angle"),
+               "the angle between the cone's surface and the contact plane must be below pi/2 rad, got " +
+                   m.require("angle").Scalar());
+      break;
+    }
+    case Kind::cylinder: {
+      const Map m(r, n, path, {"R", "length", "crown_radius"});
+      s.R = m.positive("R");
+      s.length = m.positive("length");
+      s.crown_radius = non_negative(r, m, "crown_radius", 0.0);
+      break;
+    }
+  }
+}
+
+// A grid of heights from a CSV file: rows of numbers separated by commas, semicolons, tabs or
+// blanks, every row as long as the first; # starts a comment line.
+void read_height_file(const Reader& r, const Node& at, const std::string& key, HeightMapConfig& hm) {
+  const std::filesystem::path p =
+      std::filesystem::path(hm.path).is_absolute() ? std::filesystem::path(hm.path) : r.base_dir() / hm.path;
+  std::ifstream in(p);
+  if (!in) r.fail(at, key, "cannot open the height map " + p.string());
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    for (char& c : line)
+      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
+    const std::string_view t = trim(line);
+    if (t.empty() || t.front() == '#') continue;
+    std::istringstream words{std::string(t)};
+    std::string w;
+    int count = 0;
+    while (words >> w) {
+      const std::optional<double> v = parse_number(w);
+      if (!v)
+        throw InputError(Mark{p.string(), line_no, 0}, key, "the height map holds '" + w + "', not a number");
+      hm.heights.push_back(*v);
+      ++count;
+    }
+    if (hm.ny == 0) hm.nx = count;
+    if (count != hm.nx)
+      throw InputError(
+          Mark{p.string(), line_no, 0}, key,
+          "this row has " + std::to_string(count) + " heights, the first " + std::to_string(hm.nx));
+    ++hm.ny;
+  }
+  if (hm.nx < 2 || hm.ny < 2) r.fail(at, key, "the height map needs at least 2 x 2 heights");
+}
+
+HeightMapConfig read_height_map(const Reader& r, const Node& n, const std::string& path) {
+  const Map m(r, n, path, {"file", "spacing"});
+  HeightMapConfig hm;
+  hm.mark = r.mark(n);
+  hm.path = r.text(m.require("file"), m.path("file"));
+  hm.spacing = m.positive("spacing");
+  read_height_file(r, m.require("file"), m.path("file"), hm);
+  return hm;
+}
+
+BodyShapeConfig read_body_shape(const Reader& r, const Node& n, const std::string& path) {
+  std::vector<std::string> known = shape_words;
+  known.push_back("height_map");
+  const Map m(r, n, path, known);
+  BodyShapeConfig s;
+  s.mark = r.mark(n);
+  const std::size_t i = exactly_one(r, m, shape_words);
+  s.kind = static_cast<Kind>(i);
+  read_shape(r, m.require(shape_words[i]), m.path(shape_words[i]), s.kind, s);
+  if (m.has("height_map")) s.height_map = read_height_map(r, m.require("height_map"), m.path("height_map"));
+  return s;
+}
+
+}  // namespace
+
+ProfileConfig read_profile(const Reader& r, const Node& n, const std::string& path) {
+  const Map m(r, n, path, {"body1", "body2", "P", "window"});
+  ProfileConfig pc;
+  pc.mark = r.mark(n);
+  pc.body1 = read_body_shape(r, m.require("body1"), m.path("body1"));
+  pc.body2 = read_body_shape(r, m.require("body2"), m.path("body2"));
+  pc.P = m.positive("P");
+  if (pc.body1.kind == Kind::flat && pc.body2.kind == Kind::flat && !pc.body1.height_map &&
+      !pc.body2.height_map)
+    r.fail(n, path, "two flat bodies touch everywhere at once; give one of them a shape or a height_map");
+  if (m.has("window")) {
+    const Node wn = m.require("window");
+    const Map w(r, wn, m.path("window"), {"size"});
+    const Node sn = w.require("size");
+    const Eigen::Vector2d size = r.pair(sn, w.path("size"));
+    if (!(size.x() > 0.0) || !(size.y() > 0.0))
+      r.fail(sn, w.path("size"), "both sides of the window must be positive, got " + describe(sn));
+    pc.window = size;
+    pc.window_mark = r.mark(sn);
+  }
+  return pc;
+}
+
+}  // namespace torslip::input

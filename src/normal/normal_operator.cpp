@@ -1,0 +1,91 @@
+// Boussinesq's influence of uniform pressure on square cells and its FFT products over a window's
+// lattice (torslip/normal/normal.hpp); the transforms are the tangential operator's
+// (src/elastic/fft_lattice.hpp).
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+
+#include "elastic/fft_lattice.hpp"
+#include "torslip/elastic/influence.hpp"
+#include "torslip/normal/normal.hpp"
+
+namespace torslip {
+
+double pair_contact_modulus(const BodyConfig& body1, const BodyConfig& body2) {
+  double c = 0.0;
+  for (const BodyConfig* b : {&body1, &body2}) {
+    if (b->rigid) continue;  // a rigid body does not deform
+    if (!(b->E > 0.0) || !std::isfinite(b->E))
+      throw InputError(b->mark, "bodies", "Young's modulus E must be positive");
+    c += (1.0 - b->nu * b->nu) / b->E;
+  }
+  if (!(c > 0.0)) throw InputError(body2.mark, "bodies", "both bodies are rigid");
+  return 1.0 / c;
+}
+
+double boussinesq_coefficient(double x, double y, double h) {
+  return rectangle_integrals(x, y, h, h).inv_r / std::numbers::pi;
+}
+
+namespace {
+
+// The wave number of transform index k on a period of m cells of side h, rad/m.
+double wave_number(int k, int m, double h) {
+  const int s = 2 * k <= m ? k : k - m;
+  return 2.0 * std::numbers::pi * s / (m * h);
+}
+
+}  // namespace
+
+NormalOperator::NormalOperator(const WindowLattice& lattice, double E_star, Kind kind)
+    : lattice_(lattice), kind_(kind) {
+  const int nx = lattice.nx, ny = lattice.ny;
+  const double h = lattice.h;
+  mx_ = kind == Kind::periodic ? nx : fft_lattice::smooth_size(2 * nx - 1);
+  my_ = kind == Kind::periodic ? ny : fft_lattice::smooth_size(2 * ny - 1);
+  work_ = std::make_unique<FftWorkspace>(mx_, my_, ny);
+  const int crow = mx_ / 2 + 1, row = 2 * crow;
+  const std::size_t nspec = static_cast<std::size_t>(my_) * crow;
+  const double scale = 1.0 / (static_cast<double>(mx_) * my_);
+  spectrum_.assign(nspec, 0.0);
+  if (kind == Kind::periodic) {
+    for (int j = 0; j < my_; ++j)
+      for (int i = 0; i < crow; ++i) {
+        const double q = std::hypot(wave_number(i, mx_, h), wave_number(j, my_, h));
+        spectrum_[static_cast<std::size_t>(j) * crow + i] = q > 0.0 ? 2.0 / (E_star * q) * scale : 0.0;
+      }
+    return;
+  }
+  // The kernel at every offset |di| < nx, |dj| < ny, even in both: its spectrum is real.
+  double* k = work_->real(0);
+  std::memset(work_->buf, 0, 2 * work_->dist * sizeof(double));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double c = boussinesq_coefficient(i * h, j * h, h) / E_star;
+      for (int pj : {j, (my_ - j) % my_})
+        for (int pi : {i, (mx_ - i) % mx_}) k[static_cast<std::size_t>(pj) * row + pi] = c;
+    }
+  work_->forward(true, 1);
+  for (std::size_t t = 0; t < nspec; ++t) spectrum_[t] = k[2 * t] * scale;
+}
+
+NormalOperator::~NormalOperator() = default;
+
+void NormalOperator::apply(const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::Ref<Eigen::VectorXd> u) const {
+  const int nx = lattice_.nx, ny = lattice_.ny;
+  if (p.size() != lattice_.cells() || u.size() != lattice_.cells())
+    throw std::invalid_argument("NormalOperator::apply: vector sizes do not match the lattice");
+  const std::size_t row = 2 * (mx_ / 2 + 1);
+  double* b = work_->real(0);
+  std::memset(b, 0, work_->dist * sizeof(double));
+  for (int iy = 0; iy < ny; ++iy)
+    std::memcpy(b + iy * row, p.data() + static_cast<std::size_t>(iy) * nx, nx * sizeof(double));
+  work_->forward(false, 1);
+  for (std::size_t t = 0; t < spectrum_.size(); ++t) b[2 * t] *= spectrum_[t], b[2 * t + 1] *= spectrum_[t];
+  work_->inverse(1);
+  for (int iy = 0; iy < ny; ++iy)
+    std::memcpy(u.data() + static_cast<std::size_t>(iy) * nx, b + iy * row, nx * sizeof(double));
+}
+
+}  // namespace torslip

@@ -1,0 +1,127 @@
+// Load-controlled frictionless normal contact by Polonsky and Keer's constrained conjugate
+// gradients (Wear 231, 1999; torslip/normal/normal.hpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "torslip/normal/normal.hpp"
+
+namespace torslip {
+
+double NormalResidual::max() const { return std::max({penetration, complementarity, load}); }
+
+namespace {
+
+// g = g0 + u, shifted by its mean over the cells with pressure (the approach, returned), and the
+// residual of that gap against the pressure p.
+double centred_gap(const Eigen::VectorXd& g0, const Eigen::VectorXd& u, const Eigen::VectorXd& p, double P,
+                   double cell_area, Eigen::VectorXd& g, NormalResidual& res) {
+  g = g0 + u;
+  double sum = 0.0, load = 0.0, u_max = 0.0;
+  long long n = 0;
+  for (Eigen::Index k = 0; k < g.size(); ++k) {
+    u_max = std::max(u_max, std::abs(u[k]));
+    if (p[k] > 0.0) sum += g[k], ++n, load += p[k];
+  }
+  const double approach = n > 0 ? sum / n : 0.0;
+  g.array() -= approach;
+  res = NormalResidual{};
+  const double scale = u_max > 0.0 ? 1.0 / u_max : 1.0;
+  for (Eigen::Index k = 0; k < g.size(); ++k) {
+    if (p[k] > 0.0)
+      res.complementarity = std::max(res.complementarity, std::abs(g[k]) * scale);
+    else if (g[k] < 0.0)
+      res.penetration = std::max(res.penetration, -g[k] * scale);
+  }
+  res.load = std::abs(load * cell_area - P) / P;
+  return approach;
+}
+
+// The first pressure: P spread evenly over the cells where the initial gap is within the
+// lowest tenth of its finite range (a cell beyond a sharp edge never carries any).
+Eigen::VectorXd initial_pressure(const Eigen::VectorXd& g0, double P, double cell_area) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double g : g0)
+    if (std::isfinite(g)) lo = std::min(lo, g), hi = std::max(hi, g);
+  const double cut = lo + 0.1 * (hi - lo);
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(g0.size());
+  long long n = 0;
+  for (Eigen::Index k = 0; k < g0.size(); ++k)
+    if (std::isfinite(g0[k]) && g0[k] <= cut) p[k] = 1.0, ++n;
+  if (n > 0) p *= P / (n * cell_area);
+  return p;
+}
+
+}  // namespace
+
+NormalResidual normal_residual(const NormalOperator& K, const Eigen::VectorXd& g0, double P,
+                               const Eigen::VectorXd& pressure, double* approach) {
+  Eigen::VectorXd u(g0.size()), g;
+  K.apply(pressure, u);
+  NormalResidual res;
+  const double h = K.lattice().h;
+  const double d = centred_gap(g0, u, pressure, P, h * h, g, res);
+  if (approach) *approach = d;
+  if (pressure.minCoeff() < 0.0) res.penetration = INFINITY;  // p >= 0 is not met at all
+  return res;
+}
+
+NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, double P,
+                            const NormalOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double area = K.lattice().h * K.lattice().h;
+  const Eigen::Index N = g0.size();
+  const int max_it = options.max_iterations > 0 ? options.max_iterations
+                                                : 20 + static_cast<int>(10.0 * std::sqrt(double(N)));
+  NormalSolution s;
+  Eigen::VectorXd& p = s.pressure;
+  p = initial_pressure(g0, P, area);
+  Eigen::VectorXd u(N), g(N), t = Eigen::VectorXd::Zero(N), r(N);
+  double G_old = 1.0;
+  bool conjugate = false;  // false after cells were let in: restart from the steepest descent
+  for (s.iterations = 0;; ++s.iterations) {
+    K.apply(p, u);
+    s.approach = centred_gap(g0, u, p, P, area, g, s.residual);
+    if (s.residual.max() <= options.tolerance) {
+      s.converged = true;
+      break;
+    }
+    if (s.iterations >= max_it) break;
+    // Conjugate direction on the cells with pressure.
+    double G = 0.0;
+    for (Eigen::Index k = 0; k < N; ++k)
+      if (p[k] > 0.0) G += g[k] * g[k];
+    const double beta = conjugate ? G / G_old : 0.0;
+    for (Eigen::Index k = 0; k < N; ++k) t[k] = p[k] > 0.0 ? g[k] + beta * t[k] : 0.0;
+    G_old = G;
+    K.apply(t, r);
+    double r_mean = 0.0;
+    long long n = 0;
+    for (Eigen::Index k = 0; k < N; ++k)
+      if (p[k] > 0.0) r_mean += r[k], ++n;
+    r_mean /= std::max(1LL, n);
+    double gt = 0.0, rt = 0.0;
+    for (Eigen::Index k = 0; k < N; ++k)
+      if (p[k] > 0.0) gt += g[k] * t[k], rt += (r[k] - r_mean) * t[k];
+    const double tau = rt > 0.0 ? gt / rt : 0.0;
+    // The step, p >= 0 kept; cells that overlap without pressure enter with a steepest step.
+    bool entered = false;
+    for (Eigen::Index k = 0; k < N; ++k) {
+      if (p[k] > 0.0) p[k] = std::max(0.0, p[k] - tau * t[k]);
+      if (p[k] == 0.0 && g[k] < 0.0) {
+        p[k] = -tau * g[k];
+        entered = entered || p[k] > 0.0;
+      }
+    }
+    conjugate = !entered;
+    const double load = p.sum() * area;
+    if (!(load > 0.0)) break;  // nothing carries the load: cannot happen with g0 finite somewhere
+    p *= P / load;
+  }
+  s.gap = g;
+  s.contact_area = area * static_cast<double>((p.array() > 0.0).count());
+  s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace torslip

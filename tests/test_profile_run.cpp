@@ -1,0 +1,75 @@
+// Profile contacts through the whole run: the seed paper's sphere pair given by its profiles
+// against the same pair given by Hertz theory, on the same lattice, and both against Lubkin.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "scene_runner.hpp"
+#include "torslip/normal/profile_contact.hpp"
+
+using namespace torslip;
+using namespace torslip::testing;
+
+namespace {
+
+// The sphere pair as profiles on a window of `cells` × `cells` elements of side h.
+SceneConfig profile_spheres(double h, int cells, HistoryConfig history) {
+  std::ostringstream t;
+  t.precision(17);
+  t << "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
+    << "contact:\n  profile:\n    body1: {sphere: {R: 0.025}}\n    body2: {sphere: {R: 0.025}}\n"
+    << "    P: 9600.0\n    window: {size: [" << cells * h << ", " << cells * h << "]}\n"
+    << "grid: {h: " << h << "}\nhistory:\n  control: moment\n  segments:\n    - hold: {steps: 1}\n";
+  SceneConfig s = parse_scene(t.str(), "profile.yaml");
+  s.history = std::move(history);
+  s.solver.method = Method::cone;
+  s.solver.operator_kind = OperatorKind::dense;
+  return s;
+}
+
+}  // namespace
+
+TEST(ProfileRun, SphereAsProfileMatchesHertzAndLubkin) {
+  const Spheres sp;
+  double previous = 1.0;
+  for (int n : {12, 24}) {
+    const SceneConfig hertz = spheres(n, moments({ramp(0.6 * sp.Mmax(), 6)}));
+    auto rh = simulate(hertz);
+    const double h = rh->grid->h;
+    // n + 8 cells across: the same parity as the Hertz lattice's n, so the cell centres coincide.
+    auto rp = simulate(profile_spheres(h, n + 8, moments({ramp(0.6 * sp.Mmax(), 6)})));
+    ASSERT_EQ(rp->grid->h, h);
+    ASSERT_NEAR(std::fmod(std::abs(rp->grid->x0 - rh->grid->x0) / h + 0.5, 1.0), 0.5, 1e-9) << "same lattice";
+    ASSERT_EQ(rh->rows.size(), 6u);
+    ASSERT_EQ(rp->rows.size(), 6u);
+    double err_h = 0.0, err_p = 0.0, apart = 0.0;
+    for (std::size_t i = 0; i < 6; ++i) {
+      ASSERT_TRUE(rp->rows[i].converged);
+      EXPECT_LE(rp->rows[i].residual, 1e-10);
+      const double exact = sp.twist(rp->rows[i].target);
+      err_h = std::max(err_h, std::abs(rh->rows[i].twist / exact - 1.0));
+      err_p = std::max(err_p, std::abs(rp->rows[i].twist / exact - 1.0));
+      apart = std::max(apart, std::abs(rp->rows[i].twist - rh->rows[i].twist) / exact);
+    }
+    std::printf(
+        "[profile] sphere pair, %d across: %d / %d elements (profile / Hertz), largest twist error "
+        "%.2e / %.2e against Lubkin, %.2e apart\n",
+        n, rp->grid->size(), rh->grid->size(), err_p, err_h, apart);
+    EXPECT_LT(err_p, h / sp.a) << "first order in h/a, as the Hertz grid";
+    EXPECT_LT(err_p, previous) << "n = " << n;
+    EXPECT_LT(apart, err_h + err_p) << "within their grid errors of each other";
+    previous = err_p;
+  }
+}
+
+TEST(ProfileRun, ContactFromTheNormalSolveCarriesTheLoad) {
+  const Spheres sp;
+  auto r = simulate(profile_spheres(sp.a / 10.0, 30, moments({ramp(0.1, 1)})));
+  const ProfileContact* pc = r->sim->profile();
+  ASSERT_NE(pc, nullptr);
+  EXPECT_NEAR(r->grid->P.sum(), sp.P, 1e-9 * sp.P);
+  EXPECT_EQ(r->grid->size(), static_cast<int>((pc->normal.pressure.array() > 0.0).count()));
+  EXPECT_GT(r->grid->P.minCoeff(), 0.0);
+}

@@ -1,0 +1,122 @@
+// contact.profile: the scene keys and their errors, the bodies' heights, the window's lattice,
+// the default window and the refusal of a window that cuts the contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "config_fixture.hpp"
+#include "torslip/geometry/profile.hpp"
+#include "torslip/normal/profile_contact.hpp"
+
+using namespace torslip;
+using namespace torslip::testing;
+
+namespace {
+
+const std::string kProfileScene = fixture_text("profile_every_shape.yaml");
+
+std::string with_body1(const std::string& body) {
+  return replaced(kProfileScene, "{ellipsoid: {Rx: 0.02, Ry: 0.05, angle: 0.3}}", body);
+}
+
+}  // namespace
+
+TEST_F(Config, ProfileScene) {
+  const SceneConfig s = parse(kProfileScene);
+  ASSERT_TRUE(s.contact.profile);
+  const ProfileConfig& p = *s.contact.profile;
+  EXPECT_EQ(p.body1.kind, BodyShapeConfig::Kind::ellipsoid);
+  EXPECT_EQ(p.body1.Rx, 0.02);
+  EXPECT_EQ(p.body1.Ry, 0.05);
+  EXPECT_EQ(p.body1.angle, 0.3);
+  EXPECT_EQ(p.body2.kind, BodyShapeConfig::Kind::flat);
+  EXPECT_EQ(p.P, 2000.0);
+  ASSERT_TRUE(p.window);
+  EXPECT_EQ(p.window->x(), 0.004);
+  EXPECT_TRUE(s.output.pressure);
+  const SceneConfig punch = parse(with_body1("{punch: {radius: 0.001, edge_radius: 0.01}}"));
+  EXPECT_EQ(punch.contact.profile->body1.edge_radius, 0.01);
+  const SceneConfig roller = parse(with_body1("{cylinder: {R: 0.01, length: 0.002, crown_radius: 0.5}}"));
+  EXPECT_EQ(roller.contact.profile->body1.crown_radius, 0.5);
+  EXPECT_FALSE(parse(with_body1("{cone: {angle: 0.1}}")).contact.profile->window->isZero());
+}
+
+TEST_F(Config, ProfileErrors) {
+  expect_error(with_body1("{sphere: {R: -1}}"), "scene.yaml:7:25", "contact.profile.body1.sphere.R",
+               "must be > 0");
+  expect_error(with_body1("{spere: {R: 1}}"), "scene.yaml:7:12", "contact.profile.body1.spere",
+               "did you mean 'sphere'?");
+  expect_error(with_body1("{sphere: {R: 1}, flat: {}}"), "scene.yaml:7:29", "contact.profile.body1",
+               "give exactly one of");
+  expect_error(with_body1("{cone: {angle: 2.0}}"), "scene.yaml:7:27", "contact.profile.body1.cone.angle",
+               "below pi/2");
+  expect_error(with_body1("{punch: {radius: 0.001, edge_radius: -0.1}}"), "scene.yaml:7:50",
+               "contact.profile.body1.punch.edge_radius", "must be >= 0");
+  expect_error(with_body1("{flat: {}}"), "scene.yaml:7:5", "contact.profile", "two flat bodies");
+  expect_error(replaced(kProfileScene, "[0.004, 0.003]", "[0.004, 0]"), "scene.yaml:10:19",
+               "contact.profile.window.size", "must be positive");
+  expect_error(replaced(kProfileScene, "  profile:", "  hertz: {R1: 0.01, P: 1}\n  profile:"),
+               "scene.yaml:7:3", "contact", "not 'hertz' and 'profile'");
+  expect_error(replaced(kProfileScene, "friction: 0.1\n", ""), "scene.yaml:1:1", "friction", "missing key");
+}
+
+TEST(Profile, BodyHeights) {
+  const double inf = std::numeric_limits<double>::infinity();
+  BodyShapeConfig e;
+  e.kind = BodyShapeConfig::Kind::ellipsoid;
+  e.Rx = 0.02, e.Ry = 0.05, e.angle = 0.3;
+  // Along the axis at `angle`, the curvature 1/Rx.
+  EXPECT_NEAR(body_height(e, 1e-3 * std::cos(0.3), 1e-3 * std::sin(0.3)), 1e-6 / 0.04, 1e-18);
+  BodyShapeConfig p;
+  p.kind = BodyShapeConfig::Kind::punch;
+  p.radius = 1e-3, p.edge_radius = 0.01;
+  EXPECT_EQ(body_height(p, 0.5e-3, 0.5e-3), 0.0);
+  EXPECT_NEAR(body_height(p, 0.0, 1.1e-3), 1e-8 / 0.02, 1e-20);
+  p.edge_radius = 0.0;
+  EXPECT_EQ(body_height(p, 0.0, 1.1e-3), inf);
+  BodyShapeConfig c;
+  c.kind = BodyShapeConfig::Kind::cylinder;
+  c.R = 0.01, c.length = 2e-3, c.crown_radius = 0.5;
+  EXPECT_NEAR(body_height(c, 0.9e-3, 1e-4), 1e-8 / 0.02, 1e-20);
+  EXPECT_NEAR(body_height(c, 1.1e-3, 0.0), 1e-8 / 1.0, 1e-20);
+  c.crown_radius = 0.0;
+  EXPECT_EQ(body_height(c, 1.1e-3, 0.0), inf);
+}
+
+TEST(Profile, LatticeCentredOnTheWindow) {
+  GridConfig g;
+  g.n = 40;
+  const WindowLattice L = window_lattice(Eigen::Vector2d(0.004, 0.003), g);
+  EXPECT_EQ(L.nx, 40);
+  EXPECT_EQ(L.ny, 30);
+  EXPECT_NEAR(L.x(0) + L.x(L.nx - 1), 0.0, 1e-18);
+  EXPECT_NEAR(L.y(0) + L.y(L.ny - 1), 0.0, 1e-18);
+}
+
+TEST_F(Config, DefaultWindowHoldsTheContact) {
+  // A Hertz ellipse: the default window holds it with the margin, and not far beyond it.
+  SceneConfig s = parse(replaced(kProfileScene, "    window: {size: [0.004, 0.003]}\n", ""));
+  const ProfileContact pc = profile_contact(s);
+  EXPECT_FALSE(pc.window_given);
+  double ex = 0, ey = 0;
+  for (int k = 0; k < pc.grid.size(); ++k)
+    ex = std::max(ex, std::abs(pc.grid.x[k])), ey = std::max(ey, std::abs(pc.grid.y[k]));
+  for (double ratio : {pc.window.x() / (2 * ex), pc.window.y() / (2 * ey)}) {
+    EXPECT_GT(ratio, 1.2);
+    EXPECT_LT(ratio, 2.5);
+  }
+}
+
+TEST_F(Config, WindowThatCutsTheContactIsRefused) {
+  SceneConfig s = parse(replaced(kProfileScene, "[0.004, 0.003]", "[0.001, 0.001]"));
+  try {
+    profile_contact(s);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("scene.yaml:10:19:", 0), 0u) << msg;
+    EXPECT_NE(msg.find("it must be at least ["), std::string::npos) << msg;
+    EXPECT_EQ(e.key(), "contact.profile.window.size");
+  }
+}
