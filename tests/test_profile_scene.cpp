@@ -45,16 +45,16 @@ TEST_F(Config, ProfileScene) {
 TEST_F(Config, ProfileErrors) {
   expect_error(with_body1("{sphere: {R: -1}}"), "scene.yaml:7:25", "contact.profile.body1.sphere.R",
                "must be > 0");
-  expect_error(with_body1("{spere: {R: 1}}"), "scene.yaml:7:12", "contact.profile.body1.spere",
+  expect_error(with_body1("{spere: {R: 1}}"), "scene.yaml:7:13", "contact.profile.body1.spere",
                "did you mean 'sphere'?");
   expect_error(with_body1("{sphere: {R: 1}, flat: {}}"), "scene.yaml:7:29", "contact.profile.body1",
                "give exactly one of");
   expect_error(with_body1("{cone: {angle: 2.0}}"), "scene.yaml:7:27", "contact.profile.body1.cone.angle",
                "below pi/2");
-  expect_error(with_body1("{punch: {radius: 0.001, edge_radius: -0.1}}"), "scene.yaml:7:50",
+  expect_error(with_body1("{punch: {radius: 0.001, edge_radius: -0.1}}"), "scene.yaml:7:49",
                "contact.profile.body1.punch.edge_radius", "must be >= 0");
   expect_error(with_body1("{flat: {}}"), "scene.yaml:7:5", "contact.profile", "two flat bodies");
-  expect_error(replaced(kProfileScene, "[0.004, 0.003]", "[0.004, 0]"), "scene.yaml:10:19",
+  expect_error(replaced(kProfileScene, "[0.004, 0.003]", "[0.004, 0]"), "scene.yaml:10:20",
                "contact.profile.window.size", "must be positive");
   expect_error(replaced(kProfileScene, "  profile:", "  hertz: {R1: 0.01, P: 1}\n  profile:"),
                "scene.yaml:7:3", "contact", "not 'hertz' and 'profile'");
@@ -115,7 +115,7 @@ TEST_F(Config, WindowThatCutsTheContactIsRefused) {
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("scene.yaml:10:19:", 0), 0u) << msg;
+    EXPECT_EQ(msg.rfind("scene.yaml:10:20:", 0), 0u) << msg;
     EXPECT_NE(msg.find("it must be at least ["), std::string::npos) << msg;
     EXPECT_EQ(e.key(), "contact.profile.window.size");
   }

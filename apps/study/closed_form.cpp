@@ -28,8 +28,8 @@ struct Row {
 double traction_rms(const Simulation& sim, const SceneReference& ref, const SceneConfig& base, double M) {
   const ContactGrid& g = sim.grid();
   const ContactState& st = sim.state();
-  const double cx = base.contact.hertz ? 0.0 : base.contact.regions[0].center.x();
-  const double cy = base.contact.hertz ? 0.0 : base.contact.regions[0].center.y();
+  const double cx = base.contact.regions.empty() ? 0.0 : base.contact.regions[0].center.x();
+  const double cy = base.contact.regions.empty() ? 0.0 : base.contact.regions[0].center.y();
   const double c = ref.stick_radius(M);
   double s2 = 0.0, area = 0.0;
   for (int k = 0; k < g.size(); ++k) {

@@ -39,8 +39,8 @@ namespace {
 // The virgin moment M_v(β) of the closed form: the stick radius c whose virgin twist is |β| (the
 // twist falls from +inf at c = 0 to 0 at c = a), by bisection, then the moment that gives c.
 std::function<double(double)> virgin_moment(const SceneConfig& scene, const SceneReference& ref) {
-  const bool hertz =
-      scene.contact.hertz || scene.contact.regions[0].pressure.kind == PressureConfig::Kind::hertz;
+  const bool hertz = scene.contact.hertz || scene.contact.profile ||
+                     scene.contact.regions[0].pressure.kind == PressureConfig::Kind::hertz;
   const double a = ref.a, f = ref.f, P = ref.P, G = ref.G_pair;
   return [=](double beta) {
     double lo = 0.0, hi = a;

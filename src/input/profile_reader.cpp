@@ -140,7 +140,9 @@ ProfileConfig read_profile(const Reader& r, const Node& n, const std::string& pa
     const Node sn = w.require("size");
     const Eigen::Vector2d size = r.pair(sn, w.path("size"));
     if (!(size.x() > 0.0) || !(size.y() > 0.0))
-      r.fail(sn, w.path("size"), "both sides of the window must be positive, got " + describe(sn));
+      r.fail(
+          sn, w.path("size"),
+          "both sides of the window must be positive, got [" + sn[0].Scalar() + ", " + sn[1].Scalar() + "]");
     pc.window = size;
     pc.window_mark = r.mark(sn);
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "torslip/geometry/hertz.hpp"
 #include "torslip/reference/closed_forms.hpp"
@@ -58,13 +60,41 @@ double virgin_traction(const SceneReference& ref, double r, double c) {
 
 }  // namespace
 
+namespace {
+
+// A profile contact of two spheres (or a sphere on a flat) without height maps is Hertz's: its
+// radii (infinity for a flat), else none.
+std::optional<std::pair<double, double>> profile_spheres(const ProfileConfig& p) {
+  auto radius = [](const BodyShapeConfig& b) -> std::optional<double> {
+    if (b.height_map) return std::nullopt;
+    if (b.kind == BodyShapeConfig::Kind::sphere) return b.R;
+    if (b.kind == BodyShapeConfig::Kind::flat) return std::numeric_limits<double>::infinity();
+    return std::nullopt;
+  };
+  const auto R1 = radius(p.body1), R2 = radius(p.body2);
+  if (!R1 || !R2 || (std::isinf(*R1) && std::isinf(*R2))) return std::nullopt;
+  return std::make_pair(*R1, *R2);
+}
+
+}  // namespace
+
 std::optional<SceneReference> contact_reference(const SceneConfig& scene) {
   SceneReference ref;
   const double G1 = scene.body1.shear_modulus();
   const double G2 = scene.body2.rigid ? std::numeric_limits<double>::infinity() : scene.body2.shear_modulus();
   ref.G_pair = reference::pair_shear_modulus(G1, G2);
   ref.E_star = contact_modulus(scene.body1, scene.body2);
-  if (scene.contact.hertz) {
+  if (scene.contact.profile) {
+    const auto radii = profile_spheres(*scene.contact.profile);
+    if (!radii || !scene.friction) return std::nullopt;
+    const double P = scene.contact.profile->P;
+    const HertzSolution hs = hertz_spheres(scene.body1, scene.body2, radii->first, radii->second, P);
+    ref.a = hs.a;
+    ref.P = P;
+    ref.p0 = hs.p0;
+    ref.f = *scene.friction;
+    ref.hertz = true;
+  } else if (scene.contact.hertz) {
     const HertzConfig& hz = *scene.contact.hertz;
     const HertzSolution hs = hertz_spheres(scene.body1, scene.body2, hz.R1, hz.R2, hz.P);
     ref.a = hs.a;

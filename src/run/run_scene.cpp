@@ -328,7 +328,8 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
     if (!state.slip[k]) stick_area += grid.area[k];
   log << std::setprecision(6) << "  final: M = " << state.M << " N*m, twist = " << state.motion.twist
       << " rad, stick fraction " << stick_area / grid.area.sum() << ", dissipation " << dissipation << " J\n";
-  const std::optional<SceneReference> ref = scene.contact.hertz ? scene_reference(scene) : std::nullopt;
+  const std::optional<SceneReference> ref =
+      scene.contact.hertz || scene.contact.profile ? scene_reference(scene) : std::nullopt;
   if (ref) print_reference(log, *ref, sim, stick_area);
 }
 
