@@ -31,11 +31,11 @@ ContactExtent contact_extent(const WindowLattice& L, const Eigen::VectorXd& p) {
   return e;
 }
 
-// The coarse lattice of a trial window: 32 cells across its smaller side, at most 2048 across
+// The coarse lattice of a trial window: 16 cells across its smaller side, at most 256 across
 // the larger.
 WindowLattice coarse_lattice(const Eigen::Vector2d& W) {
   GridConfig g;
-  g.h = std::max(W.minCoeff() / 32.0, W.maxCoeff() / 2048.0);
+  g.h = std::max(W.minCoeff() / 16.0, W.maxCoeff() / 256.0);
   return window_lattice(W, g);
 }
 
