@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "config_fixture.hpp"
 #include "torslip/geometry/profile.hpp"
@@ -119,4 +121,68 @@ TEST_F(Config, WindowThatCutsTheContactIsRefused) {
     EXPECT_NE(msg.find("it must be at least ["), std::string::npos) << msg;
     EXPECT_EQ(e.key(), "contact.profile.window.size");
   }
+}
+
+namespace {
+
+// The sphere R = 0.1 m as a measured surface: heights −r²/(2R) on a grid of `spacing`, as CSV
+// text, or as a .npy file's bytes.
+std::vector<double> sphere_heights(int n, double spacing) {
+  std::vector<double> z;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i - 0.5 * (n - 1)) * spacing, y = (j - 0.5 * (n - 1)) * spacing;
+      z.push_back(-(x * x + y * y) / 0.2);
+    }
+  return z;
+}
+
+std::string npy_bytes(const std::vector<double>& z, int n) {
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(n) + ", " +
+                       std::to_string(n) + "), }";
+  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::string out = "\x93NUMPY";
+  out += '\x01';
+  out += '\x00';
+  out += static_cast<char>(header.size() % 256);
+  out += static_cast<char>(header.size() / 256);
+  out += header;
+  out.append(reinterpret_cast<const char*>(z.data()), z.size() * sizeof(double));
+  return out;
+}
+
+}  // namespace
+
+TEST_F(Config, HeightMapOfASphereGivesTheSphere) {
+  // The map's spacing is a quarter of the lattice's: bilinear interpolation moves the gap by at
+  // most spacing²/(8R), far below the approach a²/R (a/h = 10 here).
+  const int n = 161;
+  const double spacing = 0.25 * 1e-4, h = 1e-4;
+  const std::vector<double> z = sphere_heights(n, spacing);
+  std::ostringstream csv;
+  csv.precision(17);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) csv << z[j * n + i] << (i + 1 < n ? "," : "\n");
+  write("sphere.csv", "# heights, m\n" + csv.str());
+  std::ofstream(dir_ / "sphere.npy", std::ios::binary) << npy_bytes(z, n);
+  const std::string base = replaced(replaced(kProfileScene, "[0.004, 0.003]", "[0.003, 0.003]"),
+                                    "grid: {n: 40}", "grid: {h: 1.0e-4}");
+  const ProfileContact shape = profile_contact(
+      parse(replaced(base, "{ellipsoid: {Rx: 0.02, Ry: 0.05, angle: 0.3}}", "{sphere: {R: 0.1}}")));
+  for (const char* file : {"sphere.csv", "sphere.npy"}) {
+    const std::string body = std::string("{flat: {}, height_map: {file: ") + file + ", spacing: 2.5e-5}}";
+    const ProfileContact map =
+        profile_contact(parse(replaced(base, "{ellipsoid: {Rx: 0.02, Ry: 0.05, angle: 0.3}}", body)));
+    EXPECT_EQ(map.grid.size(), shape.grid.size()) << file;
+    EXPECT_NEAR(map.normal.approach, shape.normal.approach, 1e-3 * shape.normal.approach) << file;
+    EXPECT_NEAR(map.normal.pressure.maxCoeff(), shape.normal.pressure.maxCoeff(),
+                1e-3 * shape.normal.pressure.maxCoeff())
+        << file;
+  }
+  write("bad.csv", "0 1\n2\n");
+  expect_error(replaced(base, "{ellipsoid: {Rx: 0.02, Ry: 0.05, angle: 0.3}}",
+                        "{flat: {}, height_map: {file: bad.csv, spacing: 1e-5}}"),
+               (dir_ / "bad.csv").string() + ":2:0", "contact.profile.body1.height_map.file",
+               "this row has 1");
 }

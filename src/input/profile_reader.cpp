@@ -2,6 +2,8 @@
 // at parse time, the window.
 #include "profile_reader.hpp"
 
+#include "height_map.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -62,41 +64,6 @@ void read_shape(const Reader& r, const Node& n, const std::string& path, Kind ki
       break;
     }
   }
-}
-
-// A grid of heights from a CSV file: rows of numbers separated by commas, semicolons, tabs or
-// blanks, every row as long as the first; # starts a comment line.
-void read_height_file(const Reader& r, const Node& at, const std::string& key, HeightMapConfig& hm) {
-  const std::filesystem::path p =
-      std::filesystem::path(hm.path).is_absolute() ? std::filesystem::path(hm.path) : r.base_dir() / hm.path;
-  std::ifstream in(p);
-  if (!in) r.fail(at, key, "cannot open the height map " + p.string());
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    for (char& c : line)
-      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
-    const std::string_view t = trim(line);
-    if (t.empty() || t.front() == '#') continue;
-    std::istringstream words{std::string(t)};
-    std::string w;
-    int count = 0;
-    while (words >> w) {
-      const std::optional<double> v = parse_number(w);
-      if (!v)
-        throw InputError(Mark{p.string(), line_no, 0}, key, "the height map holds '" + w + "', not a number");
-      hm.heights.push_back(*v);
-      ++count;
-    }
-    if (hm.ny == 0) hm.nx = count;
-    if (count != hm.nx)
-      throw InputError(
-          Mark{p.string(), line_no, 0}, key,
-          "this row has " + std::to_string(count) + " heights, the first " + std::to_string(hm.nx));
-    ++hm.ny;
-  }
-  if (hm.nx < 2 || hm.ny < 2) r.fail(at, key, "the height map needs at least 2 x 2 heights");
 }
 
 HeightMapConfig read_height_map(const Reader& r, const Node& n, const std::string& path) {

@@ -1,0 +1,97 @@
+// A height map's file, CSV or .npy (height_map.hpp).
+#include "height_map.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace torslip::input {
+
+namespace {
+
+void read_csv(const Reader& r, const Node& at, const std::string& key, const std::filesystem::path& p,
+              HeightMapConfig& hm) {
+  std::ifstream in(p);
+  if (!in) r.fail(at, key, "cannot open the height map " + p.string());
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    for (char& c : line)
+      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
+    const std::string_view t = trim(line);
+    if (t.empty() || t.front() == '#') continue;
+    std::istringstream words{std::string(t)};
+    std::string w;
+    int count = 0;
+    while (words >> w) {
+      const std::optional<double> v = parse_number(w);
+      if (!v)
+        throw InputError(Mark{p.string(), line_no, 0}, key, "the height map holds '" + w + "', not a number");
+      hm.heights.push_back(*v);
+      ++count;
+    }
+    if (hm.ny == 0) hm.nx = count;
+    if (count != hm.nx)
+      throw InputError(
+          Mark{p.string(), line_no, 0}, key,
+          "this row has " + std::to_string(count) + " heights, the first " + std::to_string(hm.nx));
+    ++hm.ny;
+  }
+}
+
+// NumPy's format 1.0-3.0: magic, version, header length, a Python dict of descr, fortran_order and
+// shape, then the data.
+void read_npy(const Reader& r, const Node& at, const std::string& key, const std::filesystem::path& p,
+              HeightMapConfig& hm) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) r.fail(at, key, "cannot open the height map " + p.string());
+  char magic[8];
+  if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
+    r.fail(at, key, p.string() + " is not a NumPy .npy file");
+  std::uint32_t length = 0;
+  unsigned char len[4] = {0, 0, 0, 0};
+  const int bytes = magic[6] == 1 ? 2 : 4;
+  if (!in.read(reinterpret_cast<char*>(len), bytes)) r.fail(at, key, p.string() + ": truncated header");
+  for (int i = bytes - 1; i >= 0; --i) length = length * 256 + len[i];
+  std::string header(length, ' ');
+  if (!in.read(header.data(), length)) r.fail(at, key, p.string() + ": truncated header");
+  std::smatch m;
+  const bool f8 = header.find("'<f8'") != std::string::npos, f4 = header.find("'<f4'") != std::string::npos;
+  if (!f8 && !f4) r.fail(at, key, p.string() + ": the heights must be little-endian float64 or float32");
+  if (header.find("'fortran_order': False") == std::string::npos)
+    r.fail(at, key, p.string() + ": the array must be in C order");
+  if (!std::regex_search(header, m, std::regex(R"('shape':\s*\(\s*(\d+)\s*,\s*(\d+)\s*,?\s*\))")))
+    r.fail(at, key, p.string() + ": the array must be two-dimensional (rows along y, x along a row)");
+  hm.ny = std::stoi(m[1]);
+  hm.nx = std::stoi(m[2]);
+  const std::size_t n = static_cast<std::size_t>(hm.nx) * hm.ny;
+  hm.heights.resize(n);
+  if (f8) {
+    if (!in.read(reinterpret_cast<char*>(hm.heights.data()), n * 8))
+      r.fail(at, key, p.string() + ": truncated data");
+  } else {
+    std::vector<float> v(n);
+    if (!in.read(reinterpret_cast<char*>(v.data()), n * 4)) r.fail(at, key, p.string() + ": truncated data");
+    for (std::size_t i = 0; i < n; ++i) hm.heights[i] = v[i];
+  }
+}
+
+}  // namespace
+
+void read_height_file(const Reader& r, const Node& at, const std::string& key, HeightMapConfig& hm) {
+  const std::filesystem::path written(hm.path);
+  const std::filesystem::path p = written.is_absolute() ? written : r.base_dir() / written;
+  if (p.extension() == ".npy")
+    read_npy(r, at, key, p, hm);
+  else
+    read_csv(r, at, key, p, hm);
+  if (hm.nx < 2 || hm.ny < 2) r.fail(at, key, "the height map needs at least 2 x 2 heights");
+  for (double z : hm.heights)
+    if (!std::isfinite(z)) r.fail(at, key, "the height map holds a height that is not a finite number");
+}
+
+}  // namespace torslip::input
