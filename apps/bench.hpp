@@ -55,6 +55,10 @@ struct BenchOptions {
   int cycle_steps = 100;  // steps of its one moment cycle
 };
 
+// The normal solve's table (apps/bench/normal.cpp): a Hertz sphere with about each of `sizes`
+// elements in contact; returns 0.
+int run_normal_bench(const std::vector<int>& sizes, std::ostream& out);
+
 // Writes the report to `out`; returns 0 (a process exit code).
 int run_bench(const BenchOptions& options, std::ostream& out);
 

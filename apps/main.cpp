@@ -44,6 +44,7 @@ struct BenchCommand {
   std::string out;
   int step_max = 1000000;
   bool no_cycle = false;
+  bool normal = false;
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -82,6 +83,9 @@ void add_bench(CLI::App& app, BenchCommand& c) {
   c.app->add_option("--step-max", c.step_max, "largest grid (elements) of the per-step rows")
       ->capture_default_str();
   c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
+  c.app->add_flag(
+      "--normal", c.normal,
+      "only the normal solve of a Hertz sphere, 10^3 to 10^6 elements in contact (up to --step-max)");
 }
 
 struct CyclesCommand {
@@ -136,13 +140,18 @@ int bench_command(const BenchCommand& c) {
   torslip::BenchOptions bo;
   std::erase_if(bo.step_sizes, [&](int n) { return n > c.step_max; });
   if (c.no_cycle) bo.cycle_n = 0;
-  if (c.out.empty()) return torslip::run_bench(bo, std::cout);
+  std::vector<int> normal_sizes = {1000, 10000, 100000, 1000000};
+  std::erase_if(normal_sizes, [&](int n) { return n > c.step_max; });
+  const auto report = [&](std::ostream& o) {
+    return c.normal ? torslip::run_normal_bench(normal_sizes, o) : torslip::run_bench(bo, o);
+  };
+  if (c.out.empty()) return report(std::cout);
   std::ofstream f(c.out);
   if (!f) {
     std::cerr << "torslip bench: cannot write " << c.out << "\n";
     return torslip::exit_bad_input;
   }
-  return torslip::run_bench(bo, f);
+  return report(f);
 }
 
 }  // namespace
