@@ -43,7 +43,7 @@ import matplotlib
 matplotlib.use("Agg")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from torslip_plots.maps import (plot_slip_order, plot_stickslip, plot_traction,  # noqa: E402
+from torslip_plots.maps import (plot_pressure, plot_slip_order, plot_stickslip, plot_traction,  # noqa: E402
                                 plot_traction_direction, plot_traction_radius)
 from torslip_plots.run import Run, note  # noqa: E402
 from torslip_plots.series import (plot_centre, plot_dissipation, plot_moment_twist,  # noqa: E402
@@ -74,7 +74,7 @@ def plot_run(path, steps, outdir):
     written = [plot_moment_twist(run, outdir), plot_centre(run, outdir)]
     if not run.rings:
         written += [plot_stickslip(run, rows, outdir), plot_slip_order(run, outdir), plot_traction(run, rows, outdir),
-                    plot_traction_direction(run, rows, outdir)]
+                    plot_traction_direction(run, rows, outdir), plot_pressure(run, outdir)]
     elif run.fields:
         note(f"{run.stem}: rings, no stick/slip or traction maps (traction_radius draws the rings' fields)")
     written += [plot_traction_radius(run, outdir), plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]

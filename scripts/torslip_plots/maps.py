@@ -192,3 +192,24 @@ def plot_traction_radius(run, outdir):
     ax.legend(fontsize=7.5, loc="best")
     suptitle(fig, run, "circumferential traction against radius at the last step\n" + run.step_label(row))
     return save(fig, run, "traction_radius", outdir)
+
+
+def plot_pressure(run, outdir):
+    """The normal pressure of every element with the contact's outline: drawn for a profile contact (whose
+    pressure the normal solve found) or where the file has /fields/pressure."""
+    if run.rings or not run.h or ("pressure" not in run.fields and "approach" not in run.series):
+        return None
+    p = np.asarray(run.fields.get("pressure", run.grid["pressure"])) * 1e-6
+    fig, ax = plt.subplots(figsize=(FIGSIZE[0], FIGSIZE[0] * min(max(map_aspect(run), 0.25), 1.2) + 1.2))
+    pc = PolyCollection(squares(run), array=p, cmap="viridis", edgecolors="none")
+    pc.set_clim(0, max(float(p.max()), 1e-30))
+    ax.add_collection(pc)
+    map_axes(ax, run)
+    what = "normal pressure and the contact's outline"
+    if "approach" in run.series and "contact_area" in run.series:
+        what += (f" (approach {run.series['approach'][0] * 1e6:.3g} um, "
+                 f"contact area {run.series['contact_area'][0] * 1e6:.3g} mm²)")
+    suptitle(fig, run, what)
+    cb = fig.colorbar(pc, ax=ax, shrink=0.85)
+    cb.set_label("pressure (MPa)")
+    return save(fig, run, "pressure", outdir)
