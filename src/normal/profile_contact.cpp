@@ -119,14 +119,29 @@ std::string window_words(const Eigen::Vector2d& W) {
   throw InputError(prof.window_mark, "contact.profile.window.size", m.str());
 }
 
-void refuse_single_element(const SceneConfig& scene, const ProfileContact& pc) {
+// A contact of at most 2 × 2 elements is not resolved (its size is anyone's guess within an
+// element, and one element carries no moment): refused, with the h that the contact's extent from
+// the default window's coarse solves asks for.
+[[noreturn]] void refuse_unresolved(const SceneConfig& scene, const ProfileContact& pc, int sx, int sy) {
+  const Eigen::Vector2d need = default_window(*scene.contact.profile, pc.E_star);
   std::ostringstream m;
   m << std::setprecision(3) << "the contact is " << pc.grid.size() << " element"
-    << (pc.grid.size() == 1 ? "" : "s") << " of the lattice (h = " << pc.lattice.h
-    << " m), which carries no moment; h <= "
-    << std::sqrt(std::max(pc.normal.contact_area, pc.lattice.h * pc.lattice.h) / M_PI) * 2.0 /
-           static_cast<double>(min_resolved_across)
-    << " m gives it " << min_resolved_across << " elements across";
+    << (pc.grid.size() == 1 ? "" : "s") << " (" << sx << " x " << sy
+    << " across) of the lattice of h = " << pc.lattice.h
+    << " m, too few to resolve it or to carry a moment; h <= "
+    << need.minCoeff() / (default_window_margin * min_resolved_across) << " m gives it about "
+    << min_resolved_across << " elements across";
+  throw InputError(scene.grid.mark, "grid", m.str());
+}
+
+// A window of fewer than 3 elements across cannot hold a contact with a cell free at each side.
+[[noreturn]] void refuse_coarse_lattice(const SceneConfig& scene, const ProfileContact& pc) {
+  std::ostringstream m;
+  m << std::setprecision(3) << "h = " << pc.lattice.h << " m puts the window " << window_words(pc.window)
+    << " into " << pc.lattice.nx << " x " << pc.lattice.ny
+    << " elements, too few for a contact inside it; h <= "
+    << pc.window.minCoeff() / (default_window_margin * min_resolved_across) << " m gives the contact about "
+    << min_resolved_across << " elements across";
   throw InputError(scene.grid.mark, "grid", m.str());
 }
 
@@ -140,6 +155,7 @@ ProfileContact profile_contact(const SceneConfig& scene) {
   pc.window = pc.window_given ? *prof.window : default_window(prof, pc.E_star);
   for (int attempt = 0;; ++attempt) {
     pc.lattice = window_lattice(pc.window, scene.grid);
+    if (pc.lattice.nx < 3 || pc.lattice.ny < 3) refuse_coarse_lattice(scene, pc);
     const NormalOperator K(pc.lattice, pc.E_star);
     pc.normal = solve_normal(K, initial_gap(prof, pc.lattice), prof.P);
     if (!pc.normal.converged) {
@@ -156,7 +172,9 @@ ProfileContact profile_contact(const SceneConfig& scene) {
     if (e.edge_y) pc.window.y() *= 1.5;
   }
   pc.grid = contact_grid(pc.lattice, pc.normal, scene.friction.value_or(0.0));
-  if (pc.grid.size() < 2) refuse_single_element(scene, pc);
+  const int sx = pc.grid.ix.maxCoeff() - pc.grid.ix.minCoeff() + 1,
+            sy = pc.grid.iy.maxCoeff() - pc.grid.iy.minCoeff() + 1;
+  if (sx <= 2 && sy <= 2) refuse_unresolved(scene, pc, sx, sy);
   return pc;
 }
 

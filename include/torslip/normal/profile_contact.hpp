@@ -31,8 +31,8 @@ ContactGrid contact_grid(const WindowLattice& lattice, const NormalSolution& nor
 
 // Solves the scene's normal problem on its window (the scene's, else the default) and lattice.
 // Throws InputError at the window when the contact reaches the window's edge (with the window
-// it needs), at grid for a contact of one element; SolverError when the normal solve does not
-// converge.
+// it needs), at grid for a window under 3 elements across or a contact of at most 2 × 2 elements
+// (with the h that resolves it); SolverError when the normal solve does not converge.
 ProfileContact profile_contact(const SceneConfig& scene);
 
 }  // namespace torslip
