@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "torslip/input/scene.hpp"
 #include "yaml_reader.hpp"
 
 namespace torslip::input {
@@ -34,5 +35,9 @@ struct HistoryRecord {
 HistoryRecord read_history_file(const Reader& r, const Node& path_node, const std::string& key,
                                 const std::string& written, const ColumnChoice& value,
                                 const ColumnChoice& time);
+
+// The body of a `file` segment ({path, column, time}) at key path `bp` into `s`: its values, times
+// and the names of their columns.
+void read_file_segment(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s);
 
 }  // namespace torslip::input

@@ -205,36 +205,6 @@ void read_cycle(const Reader& r, const Node& body, const std::string& bp, Segmen
   }
 }
 
-// A history file's column as the scene chooses it: a whole number is a 1-based index, a text
-// the header's name.
-ColumnChoice column_choice(const Reader& r, const Map& m, const std::string& key) {
-  ColumnChoice c;
-  const std::optional<Node> n = m.get(key);
-  if (!n) return c;
-  c.node = *n;
-  c.key = m.path(key);
-  if (n->IsScalar() && parse_number(n->Scalar()))
-    c.index = r.integer(*n, c.key, 1, std::numeric_limits<int>::max());
-  else
-    c.name = r.text(*n, c.key);
-  if (c.name.empty() && c.index == 0) r.fail(*n, c.key, "the column name is empty");
-  return c;
-}
-
-void read_file_segment(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
-  const Map m(r, body, bp, {"path", "column", "time"});
-  const Node p = m.require("path");
-  s.path = r.text(p, m.path("path"));
-  if (s.path.empty()) r.fail(p, m.path("path"), "the path is empty");
-  HistoryRecord record = read_history_file(r, p, m.path("path"), s.path, column_choice(r, m, "column"),
-                                           column_choice(r, m, "time"));
-  s.values = std::move(record.values);
-  s.record_times = std::move(record.times);
-  s.value_column = std::move(record.value_column);
-  s.time_column = std::move(record.time_column);
-}
-
-// The body of a segment whose kind is already known (s.kind), at key path `bp`.
 void read_segment_body(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
   switch (s.kind) {
     case SegmentConfig::Kind::ramp: {
