@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bench.hpp"
+#include "bench/accuracy.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
@@ -44,6 +45,9 @@ struct BenchCommand {
   std::string out;
   int step_max = 1000000;
   bool no_cycle = false;
+  bool accuracy = false;
+  std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
+  std::string accuracy_csv;
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -82,6 +86,12 @@ void add_bench(CLI::App& app, BenchCommand& c) {
   c.app->add_option("--step-max", c.step_max, "largest grid (elements) of the per-step rows")
       ->capture_default_str();
   c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
+  c.app->add_flag("--accuracy", c.accuracy,
+                  "only the time to accuracy on CONTACT's torsion scene (whole runs of the program)");
+  c.app->add_option("--accuracy-grids", c.accuracy_grids, "its grids, elements across 2a")
+      ->delimiter(',')
+      ->capture_default_str();
+  c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
 }
 
 struct CyclesCommand {
@@ -133,16 +143,29 @@ int study_command(StudyCommand& c) {
 }
 
 int bench_command(const BenchCommand& c) {
+  std::ofstream file;
+  if (!c.out.empty()) {
+    file.open(c.out);
+    if (!file) {
+      std::cerr << "torslip bench: cannot write " << c.out << "\n";
+      return torslip::exit_bad_input;
+    }
+  }
+  std::ostream& report = c.out.empty() ? std::cout : file;
+  if (c.accuracy) {
+    for (int n : c.accuracy_grids)
+      if (n < 2 || n > torslip::max_grid_n) {
+        std::cerr << "torslip bench: --accuracy-grids: " << n << " is not a grid of 2 to "
+                  << torslip::max_grid_n << " elements across\n";
+        return torslip::exit_bad_input;
+      }
+    torslip::bench::accuracy_section(c.accuracy_grids, c.accuracy_csv, report);
+    return 0;
+  }
   torslip::BenchOptions bo;
   std::erase_if(bo.step_sizes, [&](int n) { return n > c.step_max; });
   if (c.no_cycle) bo.cycle_n = 0;
-  if (c.out.empty()) return torslip::run_bench(bo, std::cout);
-  std::ofstream f(c.out);
-  if (!f) {
-    std::cerr << "torslip bench: cannot write " << c.out << "\n";
-    return torslip::exit_bad_input;
-  }
-  return torslip::run_bench(bo, f);
+  return torslip::run_bench(bo, report);
 }
 
 }  // namespace

@@ -112,9 +112,12 @@ Attributes run_attributes(const SceneConfig& scene, const Simulation& sim,
   return attrs;
 }
 
-// The attributes on "/" that are numbers, as numbers: max_moment (float64, N*m), rings (int64).
+// The attributes on "/" that are numbers, as numbers: max_moment (float64, N*m), setup_time
+// (float64, s), elements (int64: the grid's elements, or rings), rings (int64).
 void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim) {
   hdf5.set_number_attribute("max_moment", sim.max_moment());
+  hdf5.set_number_attribute("setup_time", sim.setup_time());
+  hdf5.set_integer_attribute("elements", sim.grid().size());
   if (sim.method() == Method::axisym) hdf5.set_integer_attribute("rings", sim.grid().size());
 }
 
