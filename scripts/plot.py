@@ -46,6 +46,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from torslip_plots.maps import (plot_slip_order, plot_stickslip, plot_traction,  # noqa: E402
                                 plot_traction_direction, plot_traction_radius)
 from torslip_plots.run import Run, note  # noqa: E402
+from torslip_plots.accuracy import plot_accuracy  # noqa: E402
 from torslip_plots.series import (plot_centre, plot_dissipation, plot_moment_twist,  # noqa: E402
                                   plot_stick_fraction)
 from torslip_plots.study import plot_study  # noqa: E402
@@ -97,10 +98,14 @@ def main(argv=None):
                     help="step indices for the maps (negative: from the end)")
     ap.add_argument("--out", default=None, metavar="DIR", help="directory for the PNGs (default: beside the input)")
     ap.add_argument("--study", default=None, metavar="FILE.csv", help="plot a convergence study instead")
+    ap.add_argument("--accuracy", default=None, metavar="FILE.csv",
+                    help="plot the table of `torslip bench --accuracy --accuracy-csv FILE.csv`")
     args = ap.parse_args(argv)
-    if not args.runs and not args.study:
-        ap.error("give RUN.h5 or --study FILE.csv")
+    if not args.runs and not args.study and not args.accuracy:
+        ap.error("give RUN.h5, --study FILE.csv or --accuracy FILE.csv")
     status = 0
+    if args.accuracy and plot_accuracy(args.accuracy, args.out) is None:
+        status = 1
     if args.study:
         if plot_study(args.study, args.out) is None:
             status = 1
