@@ -177,8 +177,8 @@ void write_csv(const std::vector<AccuracyRow>& rows, double M_max, const std::st
 void accuracy_section(const std::vector<int>& grids, const std::string& csv, std::ostream& out) {
   const double M_max = torsion_max_moment();
   const std::vector<AccuracyRow> rows = accuracy_rows(grids);
-  out << "\n## Time to accuracy on CONTACT's torsion scene\n\n"
-         "Sphere R = 100 mm on a steel flat, P = 1516.4835 N (a = 1 mm), f = 0.1, twist control: 10 steps "
+  out << "Time to accuracy on CONTACT's torsion scene: sphere R = 100 mm on a steel flat, P = 1516.4835 N (a "
+         "= 1 mm), f = 0.1, twist control: 10 steps "
          "of +1.5e-4 rad, 20 of -1.5e-4 rad; `solver.method: cone`. Each grid runs twice as `torslip run` in "
          "a process of its own (process start to files closed): first with an empty FFTW wisdom cache, "
          "then with the cache the first run left. The error is the largest |M − M_Lubkin/Masing| over the "
