@@ -42,16 +42,27 @@ WisdomSession::WisdomSession() : path_(fftw_wisdom_path()) {
     return;
   }
   fftw_import_wisdom_from_filename(path_.c_str());  // an empty or foreign file imports nothing
+  before_ = wisdom_text();
+}
+
+std::string WisdomSession::wisdom_text() {
+  char* text = fftw_export_wisdom_to_string();
+  std::string s = text ? text : "";
+  fftw_free(text);
+  return s;
 }
 
 WisdomSession::~WisdomSession() {
   if (fd_ < 0) return;
-  // Written beside the file and renamed over it, so that a reader never sees half a file.
-  const std::string tmp = path_ + ".tmp" + std::to_string(getpid());
-  if (fftw_export_wisdom_to_filename(tmp.c_str()) != 0)
-    std::rename(tmp.c_str(), path_.c_str());
-  else
-    std::remove(tmp.c_str());
+  // Rewritten only when planning added to it (a warm cache is read, never written); beside the
+  // file and renamed over it, so that a reader never sees half a file.
+  if (wisdom_text() != before_) {
+    const std::string tmp = path_ + ".tmp" + std::to_string(getpid());
+    if (fftw_export_wisdom_to_filename(tmp.c_str()) != 0)
+      std::rename(tmp.c_str(), path_.c_str());
+    else
+      std::remove(tmp.c_str());
+  }
   flock(fd_, LOCK_UN);
   close(fd_);
 }

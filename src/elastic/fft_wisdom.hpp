@@ -13,8 +13,8 @@ std::string fftw_wisdom_path();
 
 // Held around planning: takes an exclusive lock on the cache file (so that concurrent processes
 // measure a lattice size once between them), imports its wisdom, and on destruction exports the
-// wisdom of the plans made meanwhile and releases the lock. Every failure to read or write the
-// cache is silent: planning then simply measures.
+// wisdom of the plans made meanwhile (when there are new ones) and releases the lock. Every failure to read
+// or write the cache is silent: planning then simply measures.
 class WisdomSession {
  public:
   WisdomSession();
@@ -23,8 +23,10 @@ class WisdomSession {
   WisdomSession& operator=(const WisdomSession&) = delete;
 
  private:
+  static std::string wisdom_text();  // the planner's wisdom, as FFTW writes it
   int fd_ = -1;
   std::string path_;
+  std::string before_;  // the wisdom after the import
 };
 
 }  // namespace torslip
