@@ -78,7 +78,8 @@ TEST(ProfileRun, ContactFromTheNormalSolveCarriesTheLoad) {
 TEST(ProfileRun, ContactTorsionSceneOnContactsLattice) {
   // CONTACT's torsion scene on its own lattice (0.05 mm elements over [−1.1, 1.1] mm²): CONTACT has
   // 1 272 elements in contact there and its moment within 0.05 N·mm of Lubkin and Masing.
-  SceneConfig scene = load_scene(std::string(TORSLIP_SOURCE_DIR) + "/configs/validation/contact_torsion_profile.yaml");
+  SceneConfig scene =
+      load_scene(std::string(TORSLIP_SOURCE_DIR) + "/configs/validation/contact_torsion_profile.yaml");
   auto r = simulate(scene);
   ASSERT_EQ(r->status, RunStatus::done) << r->message;
   EXPECT_EQ(r->grid->size(), 1272);
@@ -88,9 +89,11 @@ TEST(ProfileRun, ContactTorsionSceneOnContactsLattice) {
   for (const StepRow& row : r->rows) twists.push_back(row.target);
   const ReferencePath path = reference_path(*ref, Control::twist, twists);
   double worst = 0.0;
-  for (std::size_t i = 0; i < r->rows.size(); ++i) worst = std::max(worst, std::abs(r->rows[i].M - path.M[i]));
-  std::printf("[profile] CONTACT's torsion scene: %d elements in contact, largest moment error %.4f N*mm "
-              "(M_max %.2f N*mm)\n",
-              r->grid->size(), worst * 1e3, ref->max_moment * 1e3);
+  for (std::size_t i = 0; i < r->rows.size(); ++i)
+    worst = std::max(worst, std::abs(r->rows[i].M - path.M[i]));
+  std::printf(
+      "[profile] CONTACT's torsion scene: %d elements in contact, largest moment error %.4f N*mm "
+      "(M_max %.2f N*mm)\n",
+      r->grid->size(), worst * 1e3, ref->max_moment * 1e3);
   EXPECT_LT(worst, 0.05e-3);
 }
