@@ -135,7 +135,7 @@ TEST_F(Config, Bodies) {
 TEST_F(Config, ContactForms) {
   const std::string both = replaced(kHertzScene, "  hertz: {R1: 0.025, R2: 0.03, P: 9600.0}\n",
                                     "  hertz: {R1: 0.025, R2: 0.03, P: 9600.0}\n  regions: []\n");
-  expect_error(both, "scene.yaml:8:3", "contact", "exactly one of 'hertz' or 'regions'");
+  expect_error(both, "scene.yaml:8:3", "contact", "exactly one of 'hertz', 'regions' or 'profile'");
   expect_error(replaced(kHertzScene, "friction: 0.1\n", ""), "scene.yaml:1:1", "friction",
                "missing key 'friction'");
   expect_error(replaced(kHertzScene, "P: 9600.0", "P: 0"), "scene.yaml:7:35", "contact.hertz.P", "> 0");
