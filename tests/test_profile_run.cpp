@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli_runner.hpp"
+#include "hdf5_reading.hpp"
 #include "scene_runner.hpp"
 #include "torslip/normal/profile_contact.hpp"
 #include "torslip/reference/scene_reference.hpp"
@@ -96,4 +98,31 @@ TEST(ProfileRun, ContactTorsionSceneOnContactsLattice) {
       "(M_max %.2f N*mm)\n",
       r->grid->size(), worst * 1e3, ref->max_moment * 1e3);
   EXPECT_LT(worst, 0.05e-3);
+}
+
+TEST(ProfileRun, ProgramWritesApproachContactAreaAndPressure) {
+  // configs/lubkin_profile.yaml through `torslip run`: the series approach and contact_area (the
+  // normal solution's, at every step), /fields/pressure once, the Lubkin summary.
+  const std::filesystem::path d = temp_dir("profile", "program");
+  const std::string h5 = (d / "r.h5").string(), csv = (d / "r.csv").string();
+  const CommandResult r = capture(std::string(TORSLIP_BINARY) + " run " + TORSLIP_SOURCE_DIR +
+                                  "/configs/lubkin_profile.yaml -o " + h5 + " --csv " + csv + " 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("normal solve: window ["), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Lubkin reference"), std::string::npos) << r.output;
+  const File f(h5);
+  const std::vector<double> approach = read_f64(f.id, "/series/approach"),
+                            area = read_f64(f.id, "/series/contact_area");
+  const std::vector<double> p = read_f64(f.id, "/fields/pressure"), grid_p = read_f64(f.id, "/grid/pressure");
+  ASSERT_EQ(approach.size(), 30u);
+  ASSERT_EQ(area.size(), 30u);
+  const Spheres sp;
+  // Hertz's approach a²/R (R = 12.5 mm), to the normal solve's grid error (h/a = 1/12 here).
+  EXPECT_NEAR(approach.front(), sp.a * sp.a / 0.0125, sp.a * sp.a / 0.0125 / 12.0);
+  EXPECT_EQ(approach.front(), approach.back());
+  ASSERT_EQ(p.size(), grid_p.size());
+  EXPECT_EQ(p, grid_p);
+  const double h = 7.70785e-05;  // configs/lubkin_profile.yaml
+  EXPECT_NEAR(area.front(), h * h * static_cast<double>(p.size()), 1e-12 * area.front());
+  std::filesystem::remove_all(d);
 }
