@@ -171,7 +171,18 @@ TEST(Normal, RoundedPunchLoadApproachOnTwoGrids) {
   const double P = 3000.0;
   const reference::RoundedPunch ref = reference::rounded_punch(P, punch.radius, punch.edge_radius, E_star);
   ASSERT_GT(ref.contact_radius, 1.5 * punch.radius);
-  double previous = 1.0;
+  // The closed form's pressure carries the load: 2π ∫ p r dr = P.
+  double load = 0.0;
+  const int m = 4000;
+  for (int i = 0; i < m; ++i) {
+    const double r = (i + 0.5) * ref.contact_radius / m;
+    load +=
+        2 * pi * r *
+        reference::rounded_punch_pressure(r, ref.contact_radius, punch.radius, punch.edge_radius, E_star) *
+        ref.contact_radius / m;
+  }
+  EXPECT_NEAR(load, P, 1e-3 * P);
+  double previous = 1.0, previous_p = 1.0;
   for (int n : {30, 60}) {
     const WindowLattice L = square_lattice(2.6 * ref.contact_radius, n);
     const NormalSolution s = solve_on(punch, L, P);
@@ -182,10 +193,26 @@ TEST(Normal, RoundedPunchLoadApproachOnTwoGrids) {
         "%.2e\n",
         ref.contact_radius / punch.radius, ref.contact_radius / L.h, s.iterations, err,
         std::abs(c / ref.contact_radius - 1.0));
+    // The pressure within 0.8 c (away from the edge, where it falls to 0 as √(c − r)).
+    double p_err = 0.0, p_max = 0.0;
+    for (int iy = 0; iy < L.ny; ++iy)
+      for (int ix = 0; ix < L.nx; ++ix) {
+        const double r = std::hypot(L.x(ix), L.y(iy));
+        const double pr =
+            reference::rounded_punch_pressure(r, ref.contact_radius, punch.radius, punch.edge_radius, E_star);
+        p_max = std::max(p_max, pr);
+        if (r < 0.8 * ref.contact_radius) p_err = std::max(p_err, std::abs(s.pressure[ix + L.nx * iy] - pr));
+      }
+    p_err /= p_max;
+    std::printf("[normal] rounded punch, h = c/%.0f: pressure within 0.8 c %.2e of the closed form's peak\n",
+                ref.contact_radius / L.h, p_err);
     EXPECT_LT(std::abs(c - ref.contact_radius), 0.5 * L.h) << "n = " << n;
     EXPECT_LT(err, L.h / ref.contact_radius) << "n = " << n;
     EXPECT_LT(err, previous) << "n = " << n;
+    EXPECT_LT(p_err, L.h / ref.contact_radius) << "n = " << n;
+    EXPECT_LT(p_err, previous_p) << "n = " << n;
     previous = err;
+    previous_p = p_err;
   }
 }
 

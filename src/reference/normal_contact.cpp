@@ -1,6 +1,7 @@
 // Closed forms of frictionless normal contact (torslip/reference/normal_contact.hpp).
 #include "torslip/reference/normal_contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -45,6 +46,24 @@ RoundedPunch rounded_punch_at_radius(double c, double b, double rho, double E_st
   r.approach = c / rho * (s - b * ac);
   r.P = 2.0 * E_star / rho * (c * c * s - s * s * s / 3.0 - b * (0.5 * c * c * ac + 0.5 * b * s));
   return r;
+}
+
+double rounded_punch_pressure(double r, double c, double b, double rho, double E_star) {
+  if (!(r >= 0.0) || !(r < c)) return 0.0;
+  // t² = r² + u² takes the integrable 1/√(t − r) away: dt/√(t² − r²) = du/t, a smooth integrand;
+  // composite Simpson's rule on 2000 panels.
+  const double u0 = std::sqrt(std::max(0.0, std::max(r, b) * std::max(r, b) - r * r));
+  const double u1 = std::sqrt(c * c - r * r);
+  const int n = 2000;
+  const double du = (u1 - u0) / n;
+  auto f = [&](double u) {
+    const double t = std::sqrt(r * r + u * u);
+    const double bt = std::min(1.0, b / t);
+    return (2.0 * std::sqrt(std::max(0.0, t * t - b * b)) - b * std::acos(bt)) / t;
+  };
+  double sum = f(u0) + f(u1);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(u0 + i * du);
+  return E_star / (std::numbers::pi * rho) * sum * du / 3.0;
 }
 
 RoundedPunch rounded_punch(double P, double b, double rho, double E_star) {

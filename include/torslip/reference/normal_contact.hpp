@@ -23,6 +23,10 @@ struct RoundedPunch {
   double contact_radius = 0.0, approach = 0.0, P = 0.0;
 };
 RoundedPunch rounded_punch_at_radius(double c, double b, double rho, double E_star);
+// Its pressure at radius r < c (Pa): p(r) = (E*/(πρ)) ∫_{max(r,b)}^c [2√(t² − b²) − b arccos(b/t)]
+// dt/√(t² − r²), from Sneddon's p(r) = −(1/π) ∫_r^c G'(t) dt/√(t² − r²) with
+// G(t) = E*(δ − t ∫_0^t f'(s) ds/√(t² − s²)); b = 0 is Hertz's (2E*/(πρ))√(c² − r²).
+double rounded_punch_pressure(double r, double c, double b, double rho, double E_star);
 // The same for a prescribed load P (c found by bisection).
 RoundedPunch rounded_punch(double P, double b, double rho, double E_star);
 
