@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace torslip::input {
@@ -43,6 +42,24 @@ void read_csv(const Reader& r, const Node& at, const std::string& key, const std
   }
 }
 
+// The two sizes of the header's 'shape': (rows, columns); false for any other shape.
+bool npy_shape(const std::string& header, int& rows, int& columns) {
+  const std::size_t at = header.find("'shape'");
+  if (at == std::string::npos) return false;
+  const std::size_t open = header.find('(', at), close = header.find(')', at);
+  if (open == std::string::npos || close == std::string::npos || close < open) return false;
+  std::istringstream in(header.substr(open + 1, close - open - 1));
+  long long a = 0, b = 0;
+  char comma = 0;
+  if (!(in >> a >> comma) || comma != ',' || !(in >> b)) return false;
+  std::string rest, word;
+  while (in >> word) rest += word;  // nothing, or the trailing comma of a 2-tuple
+  if (!(rest.empty() || rest == ",") || a < 1 || b < 1 || a * b > (1LL << 28)) return false;
+  rows = static_cast<int>(a);
+  columns = static_cast<int>(b);
+  return true;
+}
+
 // NumPy's format 1.0-3.0: magic, version, header length, a Python dict of descr, fortran_order and
 // shape, then the data.
 void read_npy(const Reader& r, const Node& at, const std::string& key, const std::filesystem::path& p,
@@ -59,15 +76,12 @@ void read_npy(const Reader& r, const Node& at, const std::string& key, const std
   for (int i = bytes - 1; i >= 0; --i) length = length * 256 + len[i];
   std::string header(length, ' ');
   if (!in.read(header.data(), length)) r.fail(at, key, p.string() + ": truncated header");
-  std::smatch m;
   const bool f8 = header.find("'<f8'") != std::string::npos, f4 = header.find("'<f4'") != std::string::npos;
   if (!f8 && !f4) r.fail(at, key, p.string() + ": the heights must be little-endian float64 or float32");
   if (header.find("'fortran_order': False") == std::string::npos)
     r.fail(at, key, p.string() + ": the array must be in C order");
-  if (!std::regex_search(header, m, std::regex(R"('shape':\s*\(\s*(\d+)\s*,\s*(\d+)\s*,?\s*\))")))
+  if (!npy_shape(header, hm.ny, hm.nx))
     r.fail(at, key, p.string() + ": the array must be two-dimensional (rows along y, x along a row)");
-  hm.ny = std::stoi(m[1]);
-  hm.nx = std::stoi(m[2]);
   const std::size_t n = static_cast<std::size_t>(hm.nx) * hm.ny;
   hm.heights.resize(n);
   if (f8) {
