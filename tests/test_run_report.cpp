@@ -255,8 +255,8 @@ TEST(RunReport, NoGrossSlipColumnUnderMomentControl) {
   EXPECT_EQ(r.out.find("gross slip"), std::string::npos);
 }
 
-// max_moment (float64) and rings (int64) are numbers; every text attribute is words, not a number
-// written out.
+// max_moment, setup_time (float64), rings and elements (int64) are numbers; every text attribute
+// is words, not a number written out.
 TEST(RunReport, NumberValuedAttributesAreNumbers) {
   const fs::path d = temp_dir("numbers");
   const RunResult grid = run(d, source("configs/twist_controlled.yaml"), "--quiet");
@@ -277,7 +277,11 @@ TEST(RunReport, NumberValuedAttributesAreNumbers) {
   EXPECT_EQ(torslip::testing::attribute_class(f, "rings"), H5T_INTEGER);
   EXPECT_EQ(torslip::testing::number_attribute(f, "rings").value_or(0.0), 100.0);
   EXPECT_EQ(torslip::testing::attribute_class(f, "max_moment"), H5T_FLOAT);
-  const std::set<std::string> numbers = {"max_moment", "rings"};
+  EXPECT_EQ(torslip::testing::attribute_class(f, "elements"), H5T_INTEGER);
+  EXPECT_EQ(torslip::testing::number_attribute(f, "elements").value_or(0.0), 100.0);  // one per ring
+  EXPECT_EQ(torslip::testing::attribute_class(f, "setup_time"), H5T_FLOAT);
+  EXPECT_GE(torslip::testing::number_attribute(f, "setup_time").value_or(-1.0), 0.0);
+  const std::set<std::string> numbers = {"max_moment", "rings", "elements", "setup_time"};
   for (const std::string& name : torslip::testing::attribute_names(f)) {
     SCOPED_TRACE(name);
     if (numbers.count(name)) continue;
