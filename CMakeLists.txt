@@ -109,3 +109,10 @@ if(TORSLIP_TESTS)
     set_tests_properties(plot_smoke PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 endif()
+
+# The Python module `torslip` (python/): pybind11 bindings over torslip_core and the pure-Python
+# package around them, assembled in <build>/python; built where pybind11 is found.
+option(TORSLIP_PYTHON "Build the Python module where pybind11 is found" ON)
+if(TORSLIP_PYTHON)
+  include(python/torslip.cmake)
+endif()

@@ -235,3 +235,54 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
 }
 
 }  // namespace torslip
+
+namespace torslip {
+
+void Simulation::reset() {
+  state_ = ContactState::unloaded(grid_.size());
+  driven_value_ = driven_dissipation_ = 0.0;
+  driven_steps_ = 0;
+}
+
+DrivenStep Simulation::step(const Target& target) {
+  using clock = std::chrono::steady_clock;
+  const Control control = scene_.history.control;
+  DrivenStep out;
+  // As in run(): a moment the contact cannot carry has no equilibrium to solve for.
+  if (control == Control::moment && std::abs(target.value) >= max_moment_) {
+    std::ostringstream m;
+    m << std::setprecision(6) << "gross slip at step " << driven_steps_ << ": the target moment "
+      << target.value << " N*m is beyond the largest moment the contact can carry, " << max_moment_ << " N*m";
+    out.status = RunStatus::gross_slip;
+    out.message = m.str();
+    return out;
+  }
+  const auto t0 = clock::now();
+  ContactState next;
+  StepOutcome o;
+  solve_split(*solver_, state_, driven_value_, target.value, control, 0, scene_.solver.max_bisections, next,
+              o);
+  if (!o.converged) {
+    out.status = RunStatus::solver_failed;
+    out.message = "solver failed at step " + std::to_string(driven_steps_) + ", after splitting it " +
+                  std::to_string(scene_.solver.max_bisections) + " times: " + o.why;
+    return out;
+  }
+  state_ = std::move(next);
+  driven_value_ = target.value;
+  driven_dissipation_ += o.dissipation;
+  StepData& d = out.data;
+  d.index = driven_steps_++;
+  d.target = target;
+  d.state = &state_;
+  d.increment = o.increment;
+  d.iterations = o.iterations;
+  d.linear_iterations = o.linear_iterations;
+  d.substeps = o.substeps;
+  d.residual = o.residual;
+  d.dissipation = driven_dissipation_;
+  d.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace torslip

@@ -54,6 +54,13 @@ struct StepData {
   double wall_time = 0.0;     // s
 };
 
+// One step driven by the caller (Simulation::step): how it ended and, when done, its data.
+struct DrivenStep {
+  RunStatus status = RunStatus::done;  // done, gross_slip (moment control) or solver_failed
+  std::string message;                 // why, when not done; the state is then left as it was
+  StepData data;                       // data.state points at Simulation::state()
+};
+
 // A scene made ready to run: grid, operator, problem, solver and the expanded history. On the
 // axisymmetric path (solver.method axisym, or auto on a scene that qualifies) the grid holds the
 // rings and there is no influence operator and no ContactProblem.
@@ -87,6 +94,15 @@ class Simulation {
                 std::string& message);
   const ContactState& state() const { return state_; }
 
+  // One step from the current state to `target` (a moment or a twist, as the scene's history is
+  // controlled), split like a step of run() where it does not converge: for a caller that drives
+  // the contact one target at a time (a multibody model, a test rig's controller). Steps count
+  // from construction or reset() (run() keeps its own count); the state advances only on
+  // RunStatus::done.
+  DrivenStep step(const Target& target);
+  // Back to the unloaded state, for step() to start again.
+  void reset();
+
  private:
   SceneConfig scene_;
   ContactGrid grid_;
@@ -102,6 +118,9 @@ class Simulation {
   ContactState state_;
   double setup_time_ = 0.0;
   std::string operator_name_;
+  // step(): the last target reached, the dissipation so far and the steps taken.
+  double driven_value_ = 0.0, driven_dissipation_ = 0.0;
+  std::size_t driven_steps_ = 0;
 
   // The set-up's steps, in the order the constructor takes them.
   void set_up_rings(const Compliance& compliance);

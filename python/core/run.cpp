@@ -1,0 +1,79 @@
+// A scene run end to end by the library's run_scene into its two files (the package reads them
+// back), with the GIL released while it solves. Between steps the hook takes the GIL back to
+// deliver Python's signals (Ctrl-C) and the caller's progress callback: either stops the run
+// cleanly, as SIGINT does for the program, and its exception is raised once the files are closed.
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "torslip/history/history.hpp"
+#include "torslip/run/run_scene.hpp"
+
+namespace py = pybind11;
+
+namespace torslip::python {
+
+namespace {
+
+// Polled by Simulation::run before each step; true stops the run.
+class BetweenSteps {
+ public:
+  BetweenSteps(py::object on_step, std::size_t total) : on_step_(std::move(on_step)), total_(total) {}
+
+  bool operator()() {
+    py::gil_scoped_acquire gil;
+    const std::size_t done = done_++;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (!on_step_.is_none()) on_step_(done, total_);
+    } catch (py::error_already_set& e) {
+      pending_.emplace(std::move(e));
+      return true;
+    }
+    return false;
+  }
+
+  // Raises what stopped the run, if anything did (with the GIL held).
+  void raise_pending() {
+    if (pending_) throw std::move(*pending_);
+  }
+
+ private:
+  py::object on_step_;
+  std::size_t total_, done_ = 0;
+  std::optional<py::error_already_set> pending_;
+};
+
+// The run's status word, its log (header, summary, reference) and its error stream.
+py::dict run_into_files(const SceneConfig& scene, const std::string& hdf5, const std::string& csv,
+                        py::object on_step) {
+  BetweenSteps hook(std::move(on_step), expand_history(scene.history).size());
+  RunOptions options;
+  options.hdf5_path = hdf5;
+  options.csv_path = csv;
+  options.interrupted = std::ref(hook);
+  std::ostringstream log, err;
+  RunStatus status = RunStatus::done;
+  {
+    py::gil_scoped_release release;
+    status = run_scene(scene, options, log, err);
+  }
+  hook.raise_pending();
+  py::dict out;
+  out["status"] = status_name(status);
+  out["log"] = log.str();
+  out["errors"] = err.str();
+  return out;
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  m.def("run_scene", &run_into_files, py::arg("scene"), py::arg("hdf5"), py::arg("csv"),
+        py::arg("on_step") = py::none(),
+        "runs the scene into the two files; on_step(done, total) is called before each step");
+}
+
+}  // namespace torslip::python
