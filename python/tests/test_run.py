@@ -1,0 +1,115 @@
+"""torslip.run, Simulation.step and read against the program's own files."""
+
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+import torslip
+from conftest import ROOT, assert_close, read_csv, run_program
+
+# A moment cycle with reversals on the 2D grid, the rings' path, and two regions loaded, unloaded
+# past zero and reloaded.
+CONFIGS = ["configs/deresiewicz.yaml", "configs/lubkin_axisym.yaml", "tests/fixtures/two_regions.yaml"]
+
+
+@pytest.mark.parametrize("config", CONFIGS)
+def test_run_gives_the_programs_series(config, tmp):
+    # The same library solves both, so the series agree to rounding (17-digit CSV: exactly).
+    assert run_program(config, tmp).returncode == 0
+    expected = read_csv(tmp / "p.csv")
+    result = torslip.run(ROOT / config)
+    assert result.status == "done"
+    assert list(result.series) == list(expected)  # the CSV's columns, in its order
+    for name, values in expected.items():
+        if name != "wall_time":  # a time, not a result
+            assert_close(result.series[name], values, what=f"{config}: {name}")
+    assert result.path is None  # no file asked for, none kept
+
+
+def test_result_holds_grid_fields_and_reference(tmp):
+    result = torslip.run(ROOT / "configs/deresiewicz.yaml", output=tmp / "r.h5")
+    n = len(result.grid["x"])
+    assert result.fields["traction"].shape == (result.steps, n, 2)
+    assert result.fields["state"].shape == (result.steps, n)
+    # Moment control: the closed form's M is each step's target, which the computed M meets to
+    # the solver's tolerance (1e-10 of the moment scale, here below the largest moment).
+    miss = np.abs(result.series["M"] - result.reference["M"])
+    assert miss.max() <= 1e-9 * result.max_moment
+    assert result.series["step"].dtype == np.int64
+    frame = result.to_pandas()
+    assert list(frame.columns) == list(result.series) and len(frame) == result.steps
+    assert (tmp / "r.h5").exists() and result.path == str(tmp / "r.h5")
+
+
+def test_read_gives_the_same_result_as_run(tmp):
+    result = torslip.run(ROOT / "configs/lubkin_axisym.yaml", output=tmp / "r.h5")
+    again = torslip.read(tmp / "r.h5")
+    assert list(again.series) == list(result.series)
+    for name in result.series:
+        assert np.array_equal(again.series[name], result.series[name], equal_nan=True), name
+    assert again.status == "done" and again.attributes["config"] == result.attributes["config"]
+    assert np.array_equal(again.grid["r_inner"], result.grid["r_inner"])
+
+
+def test_read_of_the_programs_file(tmp):
+    assert run_program("configs/deresiewicz.yaml", tmp).returncode == 0
+    result = torslip.read(tmp / "p.h5")
+    for name, values in read_csv(tmp / "p.csv").items():
+        assert_close(result.series[name], values, rtol=0.0, what=name)
+    with pytest.raises(OSError, match="cannot open"):
+        torslip.read(tmp / "absent.h5")
+
+
+def test_simulation_step_reproduces_the_history(tmp):
+    # Driven target by target from Python, the steps are those of the program's run.
+    config = "configs/deresiewicz.yaml"
+    assert run_program(config, tmp).returncode == 0
+    expected = read_csv(tmp / "p.csv")
+    sim = torslip.Simulation(ROOT / config)
+    reports = [sim.step(t, s) for t, s in zip(sim.targets, sim.segments)]
+    assert all(r.ok for r in reports)
+    for name in ("M", "twist", "dx", "dy", "stick_fraction", "dissipation", "iterations", "residual"):
+        assert_close([getattr(r, name) for r in reports], expected[name], what=name)
+    # The state after the last step, consistent with its series: the moment of the forces.
+    F, x, y = sim.forces, sim.grid["x"], sim.grid["y"]
+    M = np.sum(x * F[:, 1] - y * F[:, 0])
+    assert abs(M - reports[-1].M) <= 1e-9 * np.max(np.abs(expected["M"]))
+    assert sim.slip.dtype == bool and sim.traction.shape == F.shape
+
+
+def test_simulation_beyond_the_largest_moment_is_gross_slip():
+    sim = torslip.Simulation(ROOT / "tests/fixtures/spheres.yaml")
+    assert sim.step(0.5 * sim.max_moment).ok
+    report = sim.step(1.01 * sim.max_moment)
+    assert report.status == "gross_slip" and "beyond the largest moment" in report.message
+    assert sim.step(0.6 * sim.max_moment).step == 1  # the failed step left the state as it was
+
+
+def test_progress_and_an_interrupt_between_steps(tmp):
+    calls = []
+
+    def progress(done, total):
+        calls.append(done)
+        if done == 5:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        torslip.run(ROOT / "configs/deresiewicz.yaml", output=tmp / "r.h5", progress=progress)
+    kept = torslip.read(tmp / "r.h5")
+    assert calls == [0, 1, 2, 3, 4, 5]
+    assert kept.status == "interrupted" and kept.steps == 5
+
+
+def test_sigint_stops_a_run_between_steps(tmp):
+    # As Ctrl-C does: the signal arrives while the solver holds no GIL, the run stops at the next
+    # step boundary with its finished steps in the file.
+    started = threading.Event()
+    timer = threading.Thread(target=lambda: (started.wait(), os.kill(os.getpid(), signal.SIGINT)))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        torslip.run(ROOT / "configs/deresiewicz.yaml", output=tmp / "r.h5", progress=lambda d, t: d == 3 and started.set())
+    timer.join()
+    kept = torslip.read(tmp / "r.h5")
+    assert kept.status == "interrupted" and 3 <= kept.steps < 240
