@@ -54,3 +54,8 @@ def small_sphere_scene(steps=4, n=12):
 @pytest.fixture
 def tmp(tmp_path):
     return tmp_path
+
+
+def pytest_configure(config):
+    # Debian's tornado under dask.distributed 2022.12 says so at every cluster start.
+    config.addinivalue_line("filterwarnings", "ignore:make_current is deprecated:DeprecationWarning")
