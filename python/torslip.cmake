@@ -13,6 +13,7 @@ if(Python_FOUND)
 endif()
 if(NOT pybind11_FOUND)
   message(STATUS "torslip: pybind11 or Python's headers not found: the Python module is not built")
+  file(REMOVE ${CMAKE_BINARY_DIR}/python/interpreter.txt)
   return()
 endif()
 message(STATUS "torslip: the Python module for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
@@ -37,7 +38,9 @@ endforeach()
 # The interpreter it was built for, for scripts/install_python.sh.
 file(WRITE ${TORSLIP_PYTHON_DIR}/interpreter.txt "${Python_EXECUTABLE}\n")
 
-if(TORSLIP_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/tests)
+# Under the sanitizers the module is built (its warnings checked) but not loaded: Python itself
+# is not instrumented, and AddressSanitizer's runtime must come first in the process.
+if(TORSLIP_TESTS AND NOT TORSLIP_SANITIZE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/tests)
   add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                ${CMAKE_CURRENT_SOURCE_DIR}/python/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

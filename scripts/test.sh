@@ -5,5 +5,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
+bash scripts/install_python.sh  # `import torslip` for /usr/bin/python3 (docs/PYTHON.md)
 cd build
 ctest --output-on-failure -j"$(nproc)" "$@"
