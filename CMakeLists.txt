@@ -45,7 +45,8 @@ find_package(Threads REQUIRED)
 # The physics and I/O library: every part of the data flow, one folder per part under src/.
 file(GLOB_RECURSE TORSLIP_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(torslip_core STATIC ${TORSLIP_SOURCES})
-target_include_directories(torslip_core PUBLIC include PRIVATE src)
+target_include_directories(torslip_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:include> PRIVATE src)
 target_compile_options(torslip_core PRIVATE ${TORSLIP_WARNINGS})
 target_compile_definitions(torslip_core PUBLIC TORSLIP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(torslip_core PUBLIC Eigen3::Eigen SUNDIALS::kinsol SUNDIALS::nvecserial
@@ -116,3 +117,7 @@ option(TORSLIP_PYTHON "Build the Python module where pybind11 is found" ON)
 if(TORSLIP_PYTHON)
   include(python/torslip.cmake)
 endif()
+
+# `cmake --install`: the library (torslip::torslip for find_package(torslip)), its public headers
+# and the program (cmake/install.cmake).
+include(cmake/install.cmake)
