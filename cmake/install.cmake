@@ -21,8 +21,9 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/torslipConfigVersion.cmake 
 install(FILES ${CMAKE_BINARY_DIR}/torslipConfig.cmake ${CMAKE_BINARY_DIR}/torslipConfigVersion.cmake
         DESTINATION ${TORSLIP_CMAKE_DIR})
 
-# The check: an install into a temporary prefix, and a small outside project built against it.
-if(TORSLIP_TESTS)
+# The check: an install into a temporary prefix, and a small outside project built against it
+# (not under the sanitizers, whose runtime the outside project would have to link as well).
+if(TORSLIP_TESTS AND NOT TORSLIP_SANITIZE)
   add_test(NAME install_consumer
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_install.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER}
