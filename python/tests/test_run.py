@@ -3,6 +3,7 @@
 import os
 import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -113,3 +114,28 @@ def test_sigint_stops_a_run_between_steps(tmp):
     timer.join()
     kept = torslip.read(tmp / "r.h5")
     assert kept.status == "interrupted" and 3 <= kept.steps < 240
+
+
+def test_a_step_releases_the_gil():
+    # A Python thread keeps running while one long step is solved: with the GIL held it could
+    # not run at all inside the call (the switch interval is 5 ms; the step takes far longer).
+    scene = torslip._scene.scene_dict(ROOT / "configs/deresiewicz.yaml")
+    scene["grid"] = {"n": 96}
+    sim = torslip.Simulation(scene)
+    ticks, stop = [], threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    start = time.perf_counter()
+    report = sim.step(0.9 * sim.max_moment)
+    end = time.perf_counter()
+    stop.set()
+    thread.join()
+    assert report.ok and end - start > 0.05
+    inside = [t for t in ticks if start + 0.01 < t < end - 0.005]
+    assert len(inside) >= 5

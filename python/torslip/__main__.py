@@ -48,7 +48,8 @@ def _client(args):
 
     if args.scheduler:
         return Client(args.scheduler), None
-    cluster = LocalCluster(n_workers=args.workers or os.cpu_count() or 1, threads_per_worker=1, dashboard_address=None)
+    cluster = LocalCluster(n_workers=args.workers or os.cpu_count() or 1, threads_per_worker=1, dashboard_address=None,
+                           env={"TORSLIP_THREADS": "1"})  # as torslip.sweep's own cluster
     return Client(cluster), cluster
 
 

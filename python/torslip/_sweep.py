@@ -113,7 +113,10 @@ def _keep(out, key, row):
 def _default_client():
     from distributed import Client, LocalCluster
 
-    cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=None)
+    # One worker per core, each on one thread, its FFTs too (TORSLIP_THREADS): the cores are the
+    # workers', not shared by each worker's transforms.
+    cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=None,
+                           env={"TORSLIP_THREADS": "1"})
     return Client(cluster), cluster
 
 
