@@ -139,3 +139,11 @@ def test_a_step_releases_the_gil():
     assert report.ok and end - start > 0.05
     inside = [t for t in ticks if start + 0.01 < t < end - 0.005]
     assert len(inside) >= 5
+
+
+def test_output_true_writes_the_scenes_own_files(tmp):
+    scene = torslip._scene.scene_dict(ROOT / "tests/fixtures/spheres.yaml")
+    scene["output"] = {"file": str(tmp / "new" / "a.h5"), "csv": str(tmp / "new" / "a.csv")}
+    result = torslip.run(scene, output=True)
+    assert result.path == str(tmp / "new" / "a.h5") and (tmp / "new" / "a.csv").exists()
+    assert torslip.read(result.path).steps == result.steps == 2

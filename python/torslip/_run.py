@@ -40,6 +40,8 @@ def run(scene, output=None, progress=None, csv=None):
         scratch = tempfile.mkdtemp(prefix="torslip-")
         h5 = os.fspath(output) if output else os.path.join(scratch, "run.h5")
         csv_path = os.fspath(csv) if csv else os.path.join(scratch, "run.csv")
+    for path in (h5 or _default_path(scene, "file", ".h5"), csv_path or _default_path(scene, "csv", ".csv")):
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)  # as scripts/run.sh makes outputs/
     try:
         ended = _core.run_scene(scene, h5, csv_path, on_step)
         h5, csv_path = h5 or _default_path(scene, "file", ".h5"), csv_path or _default_path(scene, "csv", ".csv")
@@ -47,6 +49,8 @@ def run(scene, output=None, progress=None, csv=None):
             total = len(_core.targets(scene)[0])
             on_step(total if ended["status"] == "done" else _steps_in(csv_path), total)
         text = ended["log"] + ended["errors"]
+        if not output:  # the temporary files are gone: the log does not name them
+            text = "".join(line for line in text.splitlines(True) if not line.startswith("  wrote "))
         return read(h5, text, warnings_in(text), csv_header(csv_path), keep=bool(output))
     finally:
         if scratch:

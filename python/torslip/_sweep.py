@@ -9,7 +9,6 @@ import time
 
 import numpy as np
 
-from ._errors import InputError
 from ._scene import load_scene, scene_dict, set_key, yaml_text
 
 # The summary of a run in the sweep's table, after the parameters.
@@ -77,7 +76,7 @@ def run_one(base, overrides, name, base_dir, run_file=None):
             set_key(scene, key, value)
         parsed = _core.parse_scene(yaml_text(scene), name, base_dir)
         row.update(summarise(run(parsed, output=run_file)))
-    except (InputError, KeyError, ValueError, RuntimeError, OSError) as e:
+    except Exception as e:  # noqa: BLE001 - whatever stops one run is that run's row, not the sweep's end
         row["error"] = f"{type(e).__name__}: {e}"
     row["wall_time"] = time.perf_counter() - start
     return row
