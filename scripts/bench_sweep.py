@@ -75,7 +75,8 @@ def measure(base, parameters, workers, folder):
         rows.append((f"program, {workers} at a time", workers, timed(lambda: list(pool.map(program_run, paths)))))
     rows.append(("torslip.run in one process", 1, timed(lambda: [torslip.run(p, output=p[:-5] + "_py.h5") for p in paths])))
     start = time.perf_counter()
-    with LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None) as cluster, Client(cluster) as client:
+    with LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None,
+                      env={"TORSLIP_THREADS": "1"}) as cluster, Client(cluster) as client:
         client.submit(sum, [1]).result()  # every worker up
         started = time.perf_counter() - start
         out = os.path.join(folder, "sweep")
