@@ -205,7 +205,6 @@ void read_cycle(const Reader& r, const Node& body, const std::string& bp, Segmen
   }
 }
 
-// The body of a segment whose kind is already known (s.kind), at key path `bp`.
 void read_segment_body(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
   switch (s.kind) {
     case SegmentConfig::Kind::ramp: {
@@ -229,14 +228,9 @@ void read_segment_body(const Reader& r, const Node& body, const std::string& bp,
       for (std::size_t i = 0; i < list.size(); ++i) s.values.push_back(r.number(list[i], item(key, i)));
       break;
     }
-    case SegmentConfig::Kind::file: {
-      const Map m(r, body, bp, {"path"});
-      const Node p = m.require("path");
-      s.path = r.text(p, m.path("path"));
-      if (s.path.empty()) r.fail(p, m.path("path"), "the path is empty");
-      s.values = read_history_file(r, p, m.path("path"), s.path);
+    case SegmentConfig::Kind::file:
+      read_file_segment(r, body, bp, s);
       break;
-    }
     case SegmentConfig::Kind::repeat: {
       const Map m(r, body, bp, {"times", "segments"});
       s.times = m.integer("times", 1);
