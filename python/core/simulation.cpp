@@ -106,6 +106,7 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("grid", &grid_arrays)
       .def_property_readonly("rings", [](const Simulation& s) { return s.method() == Method::axisym; })
       .def_property_readonly("max_moment", &Simulation::max_moment)
+      .def_property_readonly("warnings", &Simulation::warnings)
       .def_property_readonly("solver", [](const Simulation& s) { return s.solver().name(); })
       .def_property_readonly("operator", &Simulation::operator_name)
       .def_property_readonly("setup_time", &Simulation::setup_time);

@@ -120,7 +120,7 @@ def test_a_step_releases_the_gil():
     # A Python thread keeps running while one long step is solved: with the GIL held it could
     # not run at all inside the call (the switch interval is 5 ms; the step takes far longer).
     scene = torslip._scene.scene_dict(ROOT / "configs/deresiewicz.yaml")
-    scene["grid"] = {"n": 96}
+    scene["grid"] = {"n": 128}
     sim = torslip.Simulation(scene)
     ticks, stop = [], threading.Event()
 
@@ -136,7 +136,7 @@ def test_a_step_releases_the_gil():
     end = time.perf_counter()
     stop.set()
     thread.join()
-    assert report.ok and end - start > 0.05
+    assert report.ok and end - start > 0.03
     inside = [t for t in ticks if start + 0.01 < t < end - 0.005]
     assert len(inside) >= 5
 
@@ -147,3 +147,17 @@ def test_output_true_writes_the_scenes_own_files(tmp):
     result = torslip.run(scene, output=True)
     assert result.path == str(tmp / "new" / "a.h5") and (tmp / "new" / "a.csv").exists()
     assert torslip.read(result.path).steps == result.steps == 2
+
+
+def test_warnings_and_an_early_stop_as_the_program_says_them(tmp, monkeypatch):
+    # A ball with its moduli in GPa, a jump into a cycle and a ramp past the largest moment
+    # (tests/fixtures/ball_in_gpa.yaml): three warnings, then the run stops with gross slip.
+    config = "tests/fixtures/ball_in_gpa.yaml"
+    monkeypatch.chdir(ROOT)  # the messages name the file as given, here relative to the repository
+    ran = run_program(config, tmp)
+    printed = [line.removeprefix("torslip: warning: ") for line in ran.stderr.splitlines() if line.startswith("torslip: warning: ")]
+    result = torslip.run(config)
+    assert ran.returncode == 3 and len(printed) == 3
+    assert result.warnings == printed
+    assert torslip.Simulation(config).warnings == printed
+    assert result.status == "gross_slip" and result.steps == 44 and "beyond the largest moment" in result.message

@@ -21,19 +21,24 @@ class Result:
     fields      dict: 'traction' (steps x elements x 2, Pa), 'state' (steps x elements, 1 slip),
                 those the scene's output.fields asked for
     reference   dict: the closed form along the steps (/reference), empty where there is none
+    cycles      dict: the cycle table (/cycles), column -> array, empty where the file has none
+    records     dict: the history files as read (/records: '0/value', '0/time', ...)
     attributes  dict: the file's root attributes (config, version, solver, max_moment, ...)
     status      'done', 'gross_slip', 'solver_failed', 'interrupted', 'error' or 'running'
     message     why the run stopped early ('' when it is done)
-    warnings    list of the run's warning lines
+    warnings    list: what is doubtful about the scene (the root attribute warnings; the
+                program prints each as "torslip: warning: ...")
     log         the text the program prints for the run ('' for a file read back)
     path        the HDF5 file, or None when no file was kept
     """
 
-    def __init__(self, series, grid, fields, reference, attributes, log="", warnings=(), path=None):
+    def __init__(self, series, grid, fields, reference, attributes, log="", warnings=(), path=None, groups=None):
         self.series = series
         self.grid = grid
         self.fields = fields
         self.reference = reference
+        self.cycles = (groups or {}).get("cycles", {})
+        self.records = (groups or {}).get("records", {})
         self.attributes = attributes
         self.status = attributes.get("status", "")
         self.message = attributes.get("message", "")
@@ -102,11 +107,13 @@ def csv_header(path):
 
 def warnings_in(text):
     """The lines of a run's log that are warnings."""
-    return [line.strip() for line in text.splitlines() if _WARNING.search(line)]
+    lines = [line.strip() for line in text.splitlines() if _WARNING.search(line)]
+    return [line.removeprefix("torslip: warning: ") for line in lines]
 
 
-def read(path, log="", warnings=None, header=None, keep=True):
-    """A run's HDF5 file read back as a Result (the whole file, into memory)."""
+def read(path, log="", header=None, keep=True):
+    """A run's HDF5 file read back as a Result (the whole file, into memory). log: the run's log
+    text, where there is one; header: the CSV's column names, for the order of the series."""
     import h5py
 
     path = os.fspath(path)
@@ -121,6 +128,9 @@ def read(path, log="", warnings=None, header=None, keep=True):
         series = {n: h5["series"][n][()] for n in names}
         attributes = {k: _attribute(v) for k, v in h5.attrs.items()}
         grid, fields, reference = _group(h5, "grid"), _group(h5, "fields"), _group(h5, "reference")
-    if warnings is None:
-        warnings = [w for w in attributes.get("warnings", "").split("\n") if w]
-    return Result(series, grid, fields, reference, attributes, log, warnings, path if keep else None)
+        groups = {name: _group(h5, name) for name in ("cycles", "records")}
+    if "warnings" in attributes:
+        warnings = [w for w in attributes["warnings"].split("\n") if w]
+    else:  # a file from before the attribute: the log's warning lines, where there is a log
+        warnings = warnings_in(log)
+    return Result(series, grid, fields, reference, attributes, log, warnings, path if keep else None, groups)

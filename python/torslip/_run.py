@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core
-from ._result import csv_header, read, warnings_in
+from ._result import csv_header, read
 from ._scene import load_scene
 
 
@@ -51,7 +51,7 @@ def run(scene, output=None, progress=None, csv=None):
         text = ended["log"] + ended["errors"]
         if not output:  # the temporary files are gone: the log does not name them
             text = "".join(line for line in text.splitlines(True) if not line.startswith("  wrote "))
-        return read(h5, text, warnings_in(text), csv_header(csv_path), keep=bool(output))
+        return read(h5, text, header=csv_header(csv_path), keep=bool(output))
     finally:
         if scratch:
             shutil.rmtree(scratch, ignore_errors=True)
@@ -124,6 +124,7 @@ class Simulation:
     control = property(lambda self: self.scene.control)
     max_moment = property(lambda self: self._sim.max_moment, doc="largest moment the contact carries, N*m")
     solver = property(lambda self: self._sim.solver)
+    warnings = property(lambda self: list(self._sim.warnings), doc="what is doubtful about the scene, as the program warns")
     forces = property(lambda self: self._sim.forces)
     slip_increment = property(lambda self: self._sim.slip_increment)
     slip = property(lambda self: self._sim.slip.astype(bool))
