@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "history_channels.hpp"
 #include "history_file.hpp"
 #include "polygon_checks.hpp"
 #include "torslip/input/solver_choice.hpp"
@@ -183,13 +184,14 @@ void read_grid(const Reader& r, const Node& n, GridConfig& grid) {
 // ---------------------------------------------------------------------------------------------
 // history
 
-std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key);
+std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key,
+                                         const ChannelNames& names);
 
-// A cycle segment's body: amplitude, mean, cycles, steps per cycle, wave shape and growth.
-void read_cycle(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
-  const Map m(r, body, bp, {"amplitude", "mean", "cycles", "steps_per_cycle", "shape", "growth"});
-  s.amplitude = m.number("amplitude");
-  s.mean = m.number_or("mean", 0.0);
+// A cycle segment's body: amplitude, mean, phase, cycles, steps per cycle, wave shape and growth.
+void read_cycle(const Reader& r, const Node& body, const std::string& bp, const ChannelNames& names,
+                SegmentConfig& s) {
+  const Map m(r, body, bp, {"amplitude", "mean", "phase", "cycles", "steps_per_cycle", "shape", "growth"});
+  read_cycle_channels(r, m, names, s);
   s.cycles = m.integer("cycles", 1);
   if (m.has("shape")) {
     s.shape = static_cast<SegmentConfig::Wave>(
@@ -206,11 +208,15 @@ void read_cycle(const Reader& r, const Node& body, const std::string& bp, Segmen
 }
 
 // The body of a segment whose kind is already known (s.kind), at key path `bp`.
-void read_segment_body(const Reader& r, const Node& body, const std::string& bp, SegmentConfig& s) {
+void read_segment_body(const Reader& r, const Node& body, const std::string& bp, const ChannelNames& names,
+                       SegmentConfig& s) {
   switch (s.kind) {
     case SegmentConfig::Kind::ramp: {
       const Map m(r, body, bp, {"to", "steps"});
-      s.to = m.number("to");
+      const ChannelEntry to = read_channels(r, m.require("to"), m.path("to"), names, ChannelRole::value);
+      s.torsion = to.torsion.has_value();
+      s.to = to.torsion.value_or(0.0);
+      s.to_sides = to.sides;
       s.steps = m.integer("steps", 1);
       break;
     }
@@ -220,33 +226,41 @@ void read_segment_body(const Reader& r, const Node& body, const std::string& bp,
       break;
     }
     case SegmentConfig::Kind::cycle:
-      read_cycle(r, body, bp, s);
+      read_cycle(r, body, bp, names, s);
       break;
     case SegmentConfig::Kind::table: {
       const Map m(r, body, bp, {"values"});
       const std::string key = m.path("values");
       const Node list = r.sequence(m.require("values"), key, "numbers");
-      for (std::size_t i = 0; i < list.size(); ++i) s.values.push_back(r.number(list[i], item(key, i)));
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const ChannelEntry e = read_channels(r, list[i], item(key, i), names, ChannelRole::value);
+        s.values.push_back(e.torsion.value_or(std::nan("")));  // NaN: the torsion channel holds
+        s.rows_sides.push_back(e.sides);
+      }
       break;
     }
     case SegmentConfig::Kind::file: {
-      const Map m(r, body, bp, {"path"});
+      const Map m(r, body, bp, {"path", "columns"});
       const Node p = m.require("path");
       s.path = r.text(p, m.path("path"));
       if (s.path.empty()) r.fail(p, m.path("path"), "the path is empty");
-      s.values = read_history_file(r, p, m.path("path"), s.path);
+      if (m.has("columns"))
+        read_file_columns(r, *m.get("columns"), m.path("columns"), p, m.path("path"), names, s);
+      else
+        s.values = read_history_file(r, p, m.path("path"), s.path);
       break;
     }
     case SegmentConfig::Kind::repeat: {
       const Map m(r, body, bp, {"times", "segments"});
       s.times = m.integer("times", 1);
-      s.segments = read_segments(r, m.require("segments"), m.path("segments"));
+      s.segments = read_segments(r, m.require("segments"), m.path("segments"), names);
       break;
     }
   }
 }
 
-SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& path) {
+SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& path,
+                           const ChannelNames& names) {
   const std::vector<std::string> kinds = {"ramp", "hold", "cycle", "table", "file", "repeat"};
   if (!n.IsMap()) {
     r.fail(n, path,
@@ -265,14 +279,15 @@ SegmentConfig read_segment(const Reader& r, const Node& n, const std::string& pa
   const Node body = e.require(kind);
   const std::string bp = e.path(kind);
   s.kind = static_cast<SegmentConfig::Kind>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin());
-  read_segment_body(r, body, bp, s);
+  read_segment_body(r, body, bp, names, s);
   return s;
 }
 
-std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key) {
+std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key,
+                                         const ChannelNames& names) {
   const Node list = r.sequence(n, key, "segments");
   std::vector<SegmentConfig> out;
-  for (std::size_t i = 0; i < list.size(); ++i) out.push_back(read_segment(r, list[i], item(key, i)));
+  for (std::size_t i = 0; i < list.size(); ++i) out.push_back(read_segment(r, list[i], item(key, i), names));
   return out;
 }
 
@@ -296,13 +311,13 @@ double count_steps(const SegmentConfig& s) {
   return 0.0;
 }
 
-void read_history(const Reader& r, const Node& n, HistoryConfig& history) {
+void read_history(const Reader& r, const Node& n, const ContactConfig& contact, HistoryConfig& history) {
   const Map m(r, n, "history", {"control", "segments"});
   history.mark = r.mark(n);
-  history.control =
-      static_cast<Control>(r.word(m.require("control"), m.path("control"), "control", {"moment", "twist"}));
+  read_control(r, m.require("control"), m.path("control"), history);
   const Node list = m.require("segments");
-  history.segments = read_segments(r, list, m.path("segments"));
+  history.segments = read_segments(r, list, m.path("segments"), channel_names(history, contact));
+  history.tangential = history.tangential || names_tangential(history.segments);
   double total = 0.0;
   for (const auto& s : history.segments) total += count_steps(s);
   if (total > static_cast<double>(max_history_steps)) {
@@ -410,7 +425,7 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
     }
   }
   read_grid(r, m.require("grid"), scene.grid);
-  read_history(r, m.require("history"), scene.history);
+  read_history(r, m.require("history"), scene.contact, scene.history);
   if (m.has("solver")) read_solver(r, *m.get("solver"), scene.solver);
   if (m.has("output")) read_output(r, *m.get("output"), scene.output);
   // Marks of keys left out point at the section that would hold them, else at the file.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "run_report.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -36,8 +37,9 @@ std::string output_path(const std::string& option, const std::string& from_scene
 }
 
 // The series of both files, one value per step (docs/OUTPUT.md); gross_slip under twist control
-// only, last so that the other columns keep their places.
-std::vector<Column> series_columns(int n_regions, Control control) {
+// only; the load channels Fx, Fy, P (and a Hertz contact's radius) last, so that the other
+// columns keep their places.
+std::vector<Column> series_columns(int n_regions, Control control, bool hertz) {
   std::vector<Column> columns = {{"step", true, "1"},
                                  {"segment", true, "1"},
                                  {"M", false, "N*m"},
@@ -56,6 +58,10 @@ std::vector<Column> series_columns(int n_regions, Control control) {
   columns.push_back({"residual", false, "1"});
   columns.push_back({"wall_time", false, "s"});
   if (control == Control::twist) columns.push_back({"gross_slip", true, "1"});
+  columns.push_back({"Fx", false, "N"});
+  columns.push_back({"Fy", false, "N"});
+  columns.push_back({"P", false, "N"});
+  if (hertz) columns.push_back({"contact_radius", false, "m"});
   return columns;
 }
 
@@ -142,9 +148,11 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
 }
 
 // Centre of rotation: where the rigid motion's displacement vanishes; undefined (NaN) when the
-// rotation is zero against the largest twist seen so far (a pure translation or none).
-void rotation_centre(const RigidMotion& m, double max_twist, double& xc, double& yc) {
-  if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0) {
+// rotation is zero against the largest twist seen so far, or so small that the centre lies more
+// than 1e9 contact sizes away (a translation under a tangential load, rounding in its twist).
+void rotation_centre(const RigidMotion& m, double max_twist, double size, double& xc, double& yc) {
+  if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0 &&
+      std::abs(m.twist) * size > 1e-9 * std::hypot(m.dx, m.dy)) {
     xc = 0.0 - m.dy / m.twist;  // 0.0 − : an exact zero prints as 0, not −0
     yc = m.dx / m.twist;
   } else {
@@ -165,6 +173,7 @@ class StepRecorder {
         report_(report),
         n_regions_(static_cast<int>(grid.region_area.size())),
         total_area_(grid.area.sum()),
+        size_(std::sqrt(total_area_)),
         traction_(2 * grid.size()),
         // A square element's force is spread over its whole square; a ring's all round its annulus.
         traction_area_(rings ? grid.area : Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)) {}
@@ -174,6 +183,7 @@ class StepRecorder {
     const bool gross_slip = every_element_slips(state);
     std::vector<double> row = series_row(d);
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
+    append_channels(d, row);
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
@@ -196,8 +206,8 @@ class StepRecorder {
     max_twist_ = std::max(max_twist_, std::abs(state.motion.twist));
     dissipation_ = d.dissipation;
     double xc, yc, xs, ys;
-    rotation_centre(state.motion, max_twist_, xc, yc);
-    rotation_centre(d.increment, max_twist_, xs, ys);
+    rotation_centre(state.motion, max_twist_, size_, xc, yc);
+    rotation_centre(d.increment, max_twist_, size_, xs, ys);
     std::vector<double> stick_area(n_regions_, 0.0);
     double stick_total = 0.0;
     for (int k = 0; k < grid_.size(); ++k)
@@ -221,6 +231,15 @@ class StepRecorder {
     return row;
   }
 
+  // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
+  void append_channels(const StepData& d, std::vector<double>& row) const {
+    const ContactState& state = *d.state;
+    const auto& hertz = scene_.contact.hertz;
+    const double P = hertz ? d.target.side[side_normal] : grid_.P.sum();
+    row.insert(row.end(), {state.Fx, state.Fy, P});
+    if (hertz) row.push_back(hertz_spheres(scene_.body1, scene_.body2, hertz->R1, hertz->R2, P).a);
+  }
+
   const SceneConfig& scene_;
   const ContactGrid& grid_;
   Hdf5Recorder& hdf5_;
@@ -228,6 +247,7 @@ class StepRecorder {
   RunReport& report_;
   const int n_regions_;
   const double total_area_;
+  const double size_;  // m: the contact's size, for the centre of rotation's range
   Eigen::VectorXd traction_;
   const Eigen::VectorXd traction_area_;  // m², what each element's force is divided by
   double max_twist_ = 0.0, dissipation_ = 0.0;
@@ -287,7 +307,13 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
     if (!state.slip[k]) stick_area += grid.area[k];
   log << std::setprecision(6) << "  final: M = " << state.M << " N*m, twist = " << state.motion.twist
       << " rad, stick fraction " << stick_area / grid.area.sum() << ", dissipation " << dissipation << " J\n";
-  const std::optional<SceneReference> ref = scene.contact.hertz ? scene_reference(scene) : std::nullopt;
+  if (scene.history.tangential)
+    log << "         Fx = " << state.Fx << " N, Fy = " << state.Fy << " N, dx = " << state.motion.dx
+        << " m, dy = " << state.motion.dy << " m\n";
+  // The torsion references hold without a tangential load only.
+  const bool torsion_only = !scene.history.tangential;
+  const std::optional<SceneReference> ref =
+      scene.contact.hertz && torsion_only ? scene_reference(scene) : std::nullopt;
   if (ref) print_reference(log, *ref, sim, stick_area);
 }
 
@@ -296,8 +322,8 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const std::vector<Column> columns =
-      series_columns(static_cast<int>(grid.region_area.size()), scene.history.control);
+  const std::vector<Column> columns = series_columns(static_cast<int>(grid.region_area.size()),
+                                                     scene.history.control, scene.contact.hertz.has_value());
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
@@ -336,7 +362,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
     message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.targets().size()) +
                " steps in " + h5 + " and " + csv;
   close_files(*hdf5, *csv_rec, status_name(status), message);
-  write_reference_group(h5, scene, sim.targets());
+  if (!scene.history.tangential) write_reference_group(h5, scene, sim.targets());
   if (status != RunStatus::done) {
     err << "torslip: " << message << "\n";
     return status;

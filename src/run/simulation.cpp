@@ -38,10 +38,19 @@ struct StepOutcome {
   RigidMotion increment;
 };
 
-void solve_split(StepSolver& solver, const ContactState& from, double from_value, double to_value,
-                 Control control, int depth, int max_depth, ContactState& to, StepOutcome& out) {
+// The target halfway between two (every channel at its mean).
+StepTarget halfway(const StepTarget& a, const StepTarget& b) {
+  StepTarget m = b;
+  m.value = 0.5 * (a.value + b.value);
+  m.x = 0.5 * (a.x + b.x);
+  m.y = 0.5 * (a.y + b.y);
+  return m;
+}
+
+void solve_split(StepSolver& solver, const ContactState& from, const StepTarget& from_target,
+                 const StepTarget& to_target, int depth, int max_depth, ContactState& to, StepOutcome& out) {
   ContactState trial;
-  const StepReport rep = solver.solve(from, {control, to_value}, trial);
+  const StepReport rep = solver.solve(from, to_target, trial);
   out.iterations += rep.iterations;
   out.linear_iterations += rep.linear_iterations;
   if (rep.converged && finite_state(trial)) {
@@ -60,11 +69,11 @@ void solve_split(StepSolver& solver, const ContactState& from, double from_value
     out.residual = rep.residual;
     return;
   }
-  const double mid = 0.5 * (from_value + to_value);
+  const StepTarget mid = halfway(from_target, to_target);
   ContactState half;
-  solve_split(solver, from, from_value, mid, control, depth + 1, max_depth, half, out);
+  solve_split(solver, from, from_target, mid, depth + 1, max_depth, half, out);
   if (!out.converged) return;
-  solve_split(solver, half, mid, to_value, control, depth + 1, max_depth, to, out);
+  solve_split(solver, half, mid, to_target, depth + 1, max_depth, to, out);
 }
 
 // The operator `solver.operator` asks for; auto weighs the cost per load step (automatic_operator).
@@ -87,6 +96,18 @@ void check_dense_memory(const SceneConfig& scene, int elements) {
   if (!shortfall.empty()) throw InputError(scene.grid.mark, "grid", shortfall);
 }
 
+// The side channels before the first step: no tangential load, P at the contact's load.
+std::array<double, n_sides> initial_channels(const SceneConfig& scene) {
+  std::array<double, n_sides> start{};
+  if (scene.contact.hertz) start[side_normal] = scene.contact.hertz->P;
+  return start;
+}
+
+// The step problem's target for a history target.
+StepTarget step_target(const HistoryConfig& h, const Target& t) {
+  return {h.control, t.value, h.x, h.y, t.side[side_x], t.side[side_y]};
+}
+
 }  // namespace
 
 Simulation::~Simulation() = default;
@@ -99,10 +120,10 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   if (method_ == Method::axisym) {
     set_up_rings(compliance);
     solver_ = make_axisym_solver(*ring_problem_, scene_.solver);
-    targets_ = expand_history(scene_.history);
+    targets_ = expand_history(scene_.history, initial_channels(scene_));
   } else {
     set_up_grid(compliance);
-    targets_ = expand_history(scene_.history);
+    targets_ = expand_history(scene_.history, initial_channels(scene_));
     set_up_grid_solver(compliance);
   }
   state_ = ContactState::unloaded(grid_.size());
@@ -181,12 +202,30 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
                          "follows unloading and cycles");
 }
 
+bool Simulation::beyond_limit_surface(std::size_t step, const StepTarget& t, std::string& message) const {
+  if (!problem_ || t.control != Control::moment || t.x_drive != Drive::force || t.y_drive != Drive::force)
+    return false;                              // a displacement-controlled channel lets the contact slide on
+  if (t.x == 0.0 && t.y == 0.0) return false;  // the largest moment, checked before
+  const double lambda = limit_load_factor(*problem_, t.x, t.y, t.value);
+  if (lambda > 1.0) return false;
+  std::ostringstream m;
+  m << std::setprecision(6) << "gross slip at step " << step << ": the target (Fx, Fy, M) = (" << t.x
+    << " N, " << t.y << " N, " << t.value
+    << " N*m) is beyond the loads the contact can carry; the limit in that "
+    << "direction is (" << lambda * t.x << " N, " << lambda * t.y << " N, " << lambda * t.value << " N*m), "
+    << lambda << " times the target; the load reached is (" << state_.Fx << " N, " << state_.Fy << " N, "
+    << state_.M << " N*m)";
+  message = m.str();
+  return true;
+}
+
 RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
                           const std::function<bool()>& interrupted, std::string& message) {
   using clock = std::chrono::steady_clock;
   const Control control = scene_.history.control;
   state_ = ContactState::unloaded(grid_.size());
-  double value = 0.0, dissipation = 0.0;
+  double dissipation = 0.0;
+  StepTarget reached = step_target(scene_.history, Target{});
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     if (interrupted && interrupted()) {
       message = "interrupted before step " + std::to_string(i);
@@ -202,10 +241,12 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       message = m.str();
       return RunStatus::gross_slip;
     }
+    const StepTarget target = step_target(scene_.history, tg);
+    if (beyond_limit_surface(i, target, message)) return RunStatus::gross_slip;
     const auto t0 = clock::now();
     ContactState next;
     StepOutcome out;
-    solve_split(*solver_, state_, value, tg.value, control, 0, scene_.solver.max_bisections, next, out);
+    solve_split(*solver_, state_, reached, target, 0, scene_.solver.max_bisections, next, out);
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (!out.converged) {
       std::ostringstream m;
@@ -216,7 +257,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       return RunStatus::solver_failed;
     }
     state_ = std::move(next);
-    value = tg.value;
+    reached = target;
     dissipation += out.dissipation;
     StepData d;
     d.index = i;

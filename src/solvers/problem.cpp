@@ -160,7 +160,13 @@ Residual contact_residual(const ContactProblem& p, const Eigen::VectorXd& F_old,
     Mz += x[k] * Fk.y() - y[k] * Fk.x();
     lever += gk * std::hypot(x[k] - p.centroid.x(), y[k] - p.centroid.y());
   }
-  r.force = std::hypot(Fx, Fy) / p.g.sum();
+  // A missed displacement counts as the force that slip would take at ρ per element.
+  const double G = p.g.sum();
+  const double ex =
+      target.x_drive == Drive::force ? Fx - target.x : (motion_old.dx + w.dx - target.x) * p.rho / g_mean * G;
+  const double ey =
+      target.y_drive == Drive::force ? Fy - target.y : (motion_old.dy + w.dy - target.y) * p.rho / g_mean * G;
+  r.force = std::hypot(ex, ey) / G;
   if (target.control == Control::moment)
     r.moment = std::abs(Mz - target.value) / lever;
   else

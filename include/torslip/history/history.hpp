@@ -1,5 +1,6 @@
 // The load history: segments of the scene expanded into one target per step.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "torslip/input/scene.hpp"
@@ -9,6 +10,8 @@ namespace torslip {
 struct Target {
   double value = 0.0;  // moment, N·m, or twist, rad (HistoryConfig::control says which)
   int segment = 0;     // index of the top-level history segment the step belongs to
+  // x (Fx, N, or dx, m), y (Fy or dy) and the normal load P (N), by enum Side.
+  std::array<double, n_sides> side{};
 };
 
 // Expands the segments, starting from the unloaded state (value 0).
@@ -16,6 +19,10 @@ struct Target {
 // hold: the current value `steps` times; cycle: mean + A_j w(t), t = i/steps_per_cycle,
 // i = 1..cycles*steps_per_cycle, A_j = amplitude*growth^j in cycle j, w = sin(2πt) or the
 // triangle wave of the same phase; table/file: each value once; repeat: its segments `times` times.
-std::vector<Target> expand_history(const HistoryConfig& history);
+// Every channel follows its own values the same way; a channel a segment does not name holds its
+// value. A cycle's channel with phase φ follows mean + A w(t + φ/(2π)). `start` holds the side
+// channels' values before the first step (P starts at the contact's load).
+std::vector<Target> expand_history(const HistoryConfig& history,
+                                   const std::array<double, n_sides>& start = {});
 
 }  // namespace torslip

@@ -63,9 +63,28 @@ struct GridConfig {
 };
 
 enum class Control { moment, twist };
+// What an x or y channel prescribes: the net tangential force on body 1 (N) or body 1's rigid
+// translation against body 2 at the origin (m).
+enum class Drive { force, displacement };
+
+// The load channels besides torsion, by index into SideValues: x (Fx or dx), y (Fy or dy) and
+// the normal load P.
+enum Side { side_x = 0, side_y = 1, side_normal = 2 };
+inline constexpr int n_sides = 3;
+// A segment's values for those channels; nullopt where the segment does not name the channel
+// (which then holds its value).
+using SideValues = std::array<std::optional<double>, n_sides>;
 
 struct SegmentConfig {
   enum class Kind { ramp, hold, cycle, table, file, repeat } kind = Kind::ramp;
+  // The torsion channel (M or twist) is in `to`, `amplitude`, `mean`, `torsion_phase` and
+  // `values`; the others in the *_sides members. `torsion` is false where a ramp or cycle does not
+  // name the torsion channel, which then holds its value; in `values` a NaN marks a table row or
+  // file line that does not name it.
+  bool torsion = true;
+  SideValues to_sides, amplitude_sides, mean_sides, phase_sides;
+  double torsion_phase = 0.0;          // cycle, rad
+  std::vector<SideValues> rows_sides;  // table, file: one per entry of `values` (empty: none named)
   // ramp
   double to = 0.0;
   int steps = 0;  // ramp, hold
@@ -90,6 +109,10 @@ inline constexpr long long max_history_steps = 10'000'000;
 
 struct HistoryConfig {
   Control control = Control::moment;
+  Drive x = Drive::force, y = Drive::force;
+  // Whether the history names an x or y channel anywhere, or controls one by displacement: such a
+  // history needs the 2D grid (the ring path and the seed paper's solvers carry the moment alone).
+  bool tangential = false;
   std::vector<SegmentConfig> segments;
   Mark mark;
 };

@@ -20,7 +20,7 @@ struct RingProblem;
 // maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
 enum class RunStatus {
   done,           // every step of the history finished
-  gross_slip,     // moment control: a target at or beyond the largest moment the contact carries
+  gross_slip,     // force and moment control: a target at or beyond the loads the contact carries
   solver_failed,  // a step did not converge, even split max_bisections times
   interrupted     // interrupted() said stop, between two steps
 };
@@ -107,6 +107,9 @@ class Simulation {
   void set_up_rings(const Compliance& compliance);
   void set_up_grid(const Compliance& compliance);
   void set_up_grid_solver(const Compliance& compliance);
+  // Under force control of x, y and torsion: whether the step's (Fx, Fy, M) is beyond the limit
+  // surface (the message then says so, with the limit in that direction).
+  bool beyond_limit_surface(std::size_t step, const StepTarget& target, std::string& message) const;
 };
 
 }  // namespace torslip

@@ -5,7 +5,7 @@
 //         origin and rotation dθ about +z, so its displacement at x_k is (dx − dθ y_k, dy + dθ x_k)
 //   s_k = (W w)_k − (A (F − F_old))_k      slip increment of body 1 relative to body 2 (m)
 //   stick: s_k = 0, |F_k| <= g_k;  slip: |F_k| = g_k, s_k = λ_k F_k/g_k with λ_k >= 0
-//   Σ F_k = 0,  Σ x_k × F_k = M
+//   Σ F_k,x = Fx or dx given, Σ F_k,y = Fy or dy given, Σ x_k × F_k = M or dθ given
 //
 // It is the convex problem min ½ (F − F_old)ᵀ A (F − F_old) over the friction discs subject to
 // the equilibrium equations, whose multipliers are the rigid motion w (docs/THEORY.md).
@@ -57,25 +57,32 @@ struct RigidMotion {
 
 // The state at the end of a step: the memory the next step starts from.
 struct ContactState {
-  Eigen::VectorXd F;     // 2N element forces, interleaved (x, y), N
-  Eigen::VectorXd s;     // 2N slip increments of the last step, m
-  Eigen::VectorXi slip;  // N: 1 where the element slipped during the last step
-  RigidMotion motion;    // accumulated rigid motion
-  double M = 0.0;        // moment Σ x_k × F_k, N·m
+  Eigen::VectorXd F;          // 2N element forces, interleaved (x, y), N
+  Eigen::VectorXd s;          // 2N slip increments of the last step, m
+  Eigen::VectorXi slip;       // N: 1 where the element slipped during the last step
+  RigidMotion motion;         // accumulated rigid motion
+  double M = 0.0;             // moment Σ x_k × F_k, N·m
+  double Fx = 0.0, Fy = 0.0;  // net tangential force Σ F_k on body 2 (the force applied to body 1), N
   static ContactState unloaded(int n_elements);
 };
 
 struct StepTarget {
   Control control = Control::moment;
   double value = 0.0;  // total moment (N·m) or total twist (rad) at the end of the step
+  Drive x_drive = Drive::force, y_drive = Drive::force;
+  double x = 0.0, y = 0.0;  // total Fx, Fy (N) or dx, dy (m) at the end of the step
+  bool tangential() const {
+    return x_drive == Drive::displacement || y_drive == Drive::displacement || x != 0.0 || y != 0.0;
+  }
 };
 
 // The largest relative violation of the contact conditions, by kind (docs/THEORY.md).
 struct Residual {
   double cone = 0.0;  // max (|F_k| − g_k)₊ / g_k
   double complementarity =
-      0.0;              // max |F_k − proj_k(F_k + ρ s_k)| / ḡ: stick compatibility and slip direction
-  double force = 0.0;   // |Σ F_k| / Σ g_k
+      0.0;  // max |F_k − proj_k(F_k + ρ s_k)| / ḡ: stick compatibility and slip direction
+  double force =
+      0.0;  // |Σ F_k − (Fx, Fy)| / Σ g_k (displacement control: the translation's miss, as a force)
   double moment = 0.0;  // |Σ x_k × F_k − M| / Σ g_k |x_k − x̄| (moment control only)
   double max() const;
   // "(cone …, complementarity …, force …, moment …)", for the solvers' messages.
@@ -96,6 +103,12 @@ struct StepReport {
   double dissipation = 0.0;   // Σ F_k · s_k over the step, J
   int linear_iterations = 0;  // conjugate-gradient iterations on this grid (cone with FFT products)
 };
+
+// The limit surface of the contact: the loads (Fx, Fy, M) friction can carry, whose support
+// function in a direction u is Σ g_k |(u_x − u_θ y_k, u_y + u_θ x_k)| (rigid sliding about every
+// centre). Returns the largest λ with λ (Fx, Fy, M) inside it (gross slip at λ <= 1), and
+// infinity for a zero load. M is about the origin.
+double limit_load_factor(const ContactProblem& problem, double Fx, double Fy, double M);
 
 class StepSolver {
  public:

@@ -46,11 +46,12 @@ void ConeSolver::assemble(const Step& step, const Iterate& x) {
     const Eigen::Vector2d v = a.col_v[i];
     if (a.is_slip[k]) sys_.Cdiag[i] = a.lambda[k] / p_.g[k];
     const Eigen::Vector3d Wv(v.x(), v.y(), (xh_[k] * v.y() - yh_[k] * v.x()) / L_);
-    sys_.Gt.row(i) = Wv.head(nw).transpose();
+    for (int j = 0; j < nw; ++j) sys_.Gt(i, j) = Wv[step.free[j]];
     sys_.r1[i] = v.x() * (s[2 * k] - Ad0[2 * k]) + v.y() * (s[2 * k + 1] - Ad0[2 * k + 1]);
   }
   const Eigen::Vector3d r2full = step.target_res - resultant(x.F + a.d0);
-  sys_.r2 = r2full.head(nw);
+  sys_.r2.resize(nw);
+  for (int j = 0; j < nw; ++j) sys_.r2[j] = r2full[step.free[j]];
 }
 
 // Stick forces move by y, slip forces turn along their circle by ψ/g.

@@ -14,8 +14,9 @@ namespace cone {
 
 ConeSolver::ConeSolver(const ContactProblem& p, const SolverConfig& c, const Compliance* compliance)
     : p_(p), cfg_(c), n_(p.size()) {
-  xh_ = p.grid.x.array() - p.centroid.x();
-  yh_ = p.grid.y.array() - p.centroid.y();
+  ref_ = p.centroid;
+  xh_ = p.grid.x.array() - ref_.x();
+  yh_ = p.grid.y.array() - ref_.y();
   L_ = p.radius;
   set_.is_slip.resize(n_);
   set_.lambda.resize(n_);
@@ -36,35 +37,59 @@ ConeSolver::ConeSolver(const ContactProblem& p, const SolverConfig& c, const Com
 RigidMotion ConeSolver::to_origin(const Eigen::Vector3d& wc) const {
   RigidMotion m;
   m.twist = wc[2] / L_;
-  m.dx = wc[0] + m.twist * p_.centroid.y();
-  m.dy = wc[1] - m.twist * p_.centroid.x();
+  m.dx = wc[0] + m.twist * ref_.y();
+  m.dy = wc[1] - m.twist * ref_.x();
   return m;
+}
+
+Step ConeSolver::make_step(const ContactState& prev, const StepTarget& target) {
+  const bool x_given = target.x_drive == Drive::displacement, y_given = target.y_drive == Drive::displacement;
+  const Eigen::Vector2d ref(y_given ? 0.0 : p_.centroid.x(), x_given ? 0.0 : p_.centroid.y());
+  if (ref != ref_) {
+    ref_ = ref;
+    xh_ = p_.grid.x.array() - ref_.x();
+    yh_ = p_.grid.y.array() - ref_.y();
+  }
+  const bool twist_control = target.control == Control::twist;
+  Step step{prev, target, twist_control, 0, {0, 0, 0}, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  const double dtheta = twist_control ? target.value - prev.motion.twist : 0.0;
+  // With a prescribed x, the reference sits on y = 0, so w_x is dx at the origin itself.
+  if (x_given) step.w_given[0] = target.x - prev.motion.dx;
+  if (y_given) step.w_given[1] = target.y - prev.motion.dy;
+  if (twist_control) step.w_given[2] = L_ * dtheta;
+  const bool given[3] = {x_given, y_given, twist_control};
+  for (int c = 0; c < 3; ++c)
+    if (!given[c]) step.free[step.nw++] = c;
+  const double Fx = x_given ? 0.0 : target.x, Fy = y_given ? 0.0 : target.y;
+  // The moment about the reference: M − r_x Fy + r_y Fx (r_x is 0 unless Fy is prescribed, r_y likewise).
+  const double M_ref = twist_control ? 0.0 : target.value - ref_.x() * Fy + ref_.y() * Fx;
+  step.target_res = Eigen::Vector3d(Fx, Fy, M_ref / L_);
+  return step;
 }
 
 void ConeSolver::evaluate(const Step& step, Iterate& x) const {
   x.res = contact_residual(p_, step.prev.F, x.F, to_origin(x.w), step.target, step.prev.motion, &x.s);
-  x.phi = merit(x.F, x.s, resultant(x.F) - step.target_res, step.twist_control);
+  x.phi = merit(x.F, x.s, resultant(x.F) - step.target_res, step.nw, step.free);
 }
 
 StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target, ContactState& next) {
-  const bool twist_control = target.control == Control::twist;
   // The rigid-motion components are the multipliers of the equilibrium equations, found in the
   // same linear solve as the forces, so a symmetry of the contact has nothing to spare here
   // (docs/THEORY.md, "Symmetry"): the equations also keep the operator's smoothest modes out of
   // the CG, and the multipliers come out zero where the symmetry says so.
-  const Step step{prev, target, twist_control, twist_control ? 2 : 3,
-                  Eigen::Vector3d(0.0, 0.0, twist_control ? 0.0 : target.value / L_)};
+  const Step step = make_step(prev, target);
   StepReport rep;
   Iterate x = plain_start(step);
   bool nested = false;
   if (coarse_ && x.res.max() > cfg_.tolerance) nested = start_from_coarse(step, x);
   int it = 0;
   for (; x.res.max() > cfg_.tolerance && it < cfg_.max_iterations; ++it) {
-    // Under twist control the plain start's slip is the whole rigid increment, which puts every
-    // element outside its circle on reversal; with the slip curvature λ/g then dominating the
-    // Newton matrix the iteration stalls. The first iteration is instead the elastic predictor,
-    // every element in stick (what moment control's first iteration is anyway).
-    const bool elastic_predictor = twist_control && !nested && it == 0;
+    // Under twist (or displacement) control the plain start's slip is the whole prescribed rigid
+    // increment, which puts every element outside its circle on reversal; with the slip
+    // curvature λ/g then dominating the Newton matrix the iteration stalls. The first iteration
+    // is instead the elastic predictor, every element in stick (what force and moment control's
+    // first iteration is anyway).
+    const bool elastic_predictor = step.nw < 3 && !nested && it == 0;
     classify(x, elastic_predictor);
     assemble(step, x);
     Eigen::VectorXd y, dw;
@@ -76,11 +101,11 @@ StepReport ConeSolver::solve(const ContactState& prev, const StepTarget& target,
   return rep;
 }
 
-// F_old with no motion (under twist control the twist increment is known).
+// F_old with no motion but the prescribed components.
 Iterate ConeSolver::plain_start(const Step& step) const {
   Iterate x;
   x.F = step.prev.F;
-  if (step.twist_control) x.w[2] = L_ * (step.target.value - step.prev.motion.twist);
+  x.w = step.w_given;
   x.s.resize(2 * n_);
   evaluate(step, x);
   return x;
@@ -93,7 +118,9 @@ bool ConeSolver::start_from_coarse(const Step& step, Iterate& x) {
   Eigen::VectorXd F_n;
   Eigen::Vector3d w_n;
   if (!nested_start(step.prev, step.target, F_n, w_n)) return false;
-  if (step.twist_control) w_n[2] = x.w[2];
+  for (int c = 0; c < 3; ++c)
+    if (std::find(step.free.begin(), step.free.begin() + step.nw, c) == step.free.begin() + step.nw)
+      w_n[c] = step.w_given[c];
   x.F = F_n, x.w = w_n;
   evaluate(step, x);
   return true;
@@ -122,7 +149,7 @@ bool ConeSolver::solve_newton_system(bool nested, double residual, Eigen::Vector
 void ConeSolver::line_search(const Step& step, const Eigen::VectorXd& F_full, const Eigen::VectorXd& dw,
                              Iterate& x) const {
   Eigen::Vector3d dw3 = Eigen::Vector3d::Zero();
-  dw3.head(step.nw) = dw;
+  for (int j = 0; j < step.nw; ++j) dw3[step.free[j]] = dw[j];
   double alpha = 1.0;
   Iterate trial;
   trial.F.resize(2 * n_);
@@ -172,7 +199,12 @@ void ConeSolver::finish(const Step& step, const Iterate& x, int iterations, Step
   next.motion.dx = prev.motion.dx + rep.increment.dx;
   next.motion.dy = prev.motion.dy + rep.increment.dy;
   next.M = 0.0;
-  for (int k = 0; k < n_; ++k) next.M += p_.grid.x[k] * F[2 * k + 1] - p_.grid.y[k] * F[2 * k];
+  next.Fx = next.Fy = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    next.M += p_.grid.x[k] * F[2 * k + 1] - p_.grid.y[k] * F[2 * k];
+    next.Fx += F[2 * k];
+    next.Fy += F[2 * k + 1];
+  }
 }
 
 }  // namespace cone

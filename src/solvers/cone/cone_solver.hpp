@@ -22,6 +22,7 @@
 //   nested_start.cpp   the start from the step on a grid twice as coarse
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -79,10 +80,13 @@ struct Step {
   const ContactState& prev;
   const StepTarget& target;
   bool twist_control;
-  // The rigid-motion components in the Newton system: the translation at the centroid, and the
-  // rotation under moment control.
+  // The rigid-motion components in the Newton system (w at the reference point, rotation scaled
+  // by L): those whose channel is force-controlled (x, y) or moment-controlled (rotation), in
+  // order; the others are prescribed and sit in w_given.
   int nw;
-  Eigen::Vector3d target_res;  // the equilibrium equations' right-hand side (0, 0, M/L)
+  std::array<int, 3> free;
+  Eigen::Vector3d w_given;     // the prescribed components' increments (0 where free)
+  Eigen::Vector3d target_res;  // the equilibrium equations' right-hand side (Fx, Fy, M_ref/L)
 };
 
 // A candidate (F, w), w at the centroid with its rotation scaled by L; its slips s (one operator
@@ -114,8 +118,8 @@ class ConeSolver final : public StepSolver {
     return r;
   }
   // Natural-map residual vector (N) and the equilibrium residual, as one merit value.
-  double merit(const Eigen::VectorXd& F, const Eigen::VectorXd& s, const Eigen::Vector3d& eq_res,
-               bool twist_control) const {
+  double merit(const Eigen::VectorXd& F, const Eigen::VectorXd& s, const Eigen::Vector3d& eq_res, int nw,
+               const std::array<int, 3>& free) const {
     double m = 0.0;
     for (int k = 0; k < n_; ++k) {
       const Eigen::Vector2d Fk(F[2 * k], F[2 * k + 1]);
@@ -124,12 +128,13 @@ class ConeSolver final : public StepSolver {
       if (zn > p_.g[k]) z *= p_.g[k] / zn;
       m += (Fk - z).squaredNorm();
     }
-    m += eq_res.head<2>().squaredNorm();
-    if (!twist_control) m += eq_res[2] * eq_res[2];
+    for (int j = 0; j < nw; ++j) m += eq_res[free[j]] * eq_res[free[j]];
     return m;
   }
-  // The rigid motion of w (at the centroid, rotation scaled by L) from the origin.
+  // The rigid motion of w (at the reference point, rotation scaled by L) from the origin.
   RigidMotion to_origin(const Eigen::Vector3d& w) const;
+  // The step's unknowns and equations, with the reference point its controls need.
+  Step make_step(const ContactState& prev, const StepTarget& target);
   // x.res, x.s and x.phi of the candidate (x.F, x.w).
   void evaluate(const Step& step, Iterate& x) const;
 
@@ -176,7 +181,10 @@ class ConeSolver final : public StepSolver {
   // The approximate inverse that preconditions CG (FFT products only), else the diagonal of K.
   std::unique_ptr<LatticeInverse> inverse_;
   int n_;
-  Eigen::ArrayXd xh_, yh_;  // element centres relative to the centroid, m
+  // The point whose translation w holds: the centroid, except that a prescribed x (y) translation
+  // is body 1's at the origin, so the reference's y (x) coordinate is 0 there.
+  Eigen::Vector2d ref_;
+  Eigen::ArrayXd xh_, yh_;  // element centres relative to the reference point, m
   double L_ = 1.0;          // the contact's RMS radius: scales the rotation unknown
   ActiveSet set_;
   NewtonSystem sys_;

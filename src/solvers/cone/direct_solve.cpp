@@ -47,6 +47,11 @@ bool ConeSolver::solve_direct(const Eigen::MatrixXd& A, Eigen::VectorXd& y, Eige
     X = llt.solve(rhs);
   }
   // Schur complement for the rigid motion: (G K⁻¹ Gᵀ) dw = r2 − G K⁻¹ r1.
+  if (nw == 0) {  // every rigid-motion component prescribed: no equilibrium equation left
+    dw.resize(0);
+    y = X.col(0);
+    return true;
+  }
   const Eigen::MatrixXd S = Gt.transpose() * X.rightCols(nw);
   dw = S.completeOrthogonalDecomposition().solve(sys_.r2 - Gt.transpose() * X.col(0));
   y = X.col(0) + X.rightCols(nw) * dw;

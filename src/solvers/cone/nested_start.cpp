@@ -62,9 +62,9 @@ bool ConeSolver::nested_start(const ContactState& prev, const StepTarget& target
     if (fn > p_.g[k]) Fk *= p_.g[k] / fn;
     F.segment<2>(2 * k) = Fk;
   }
-  // The coarse rigid motion, from the origin to this grid's centroid.
+  // The coarse rigid motion, from the origin to this grid's reference point.
   const RigidMotion& r = rc.increment;
-  w = Eigen::Vector3d(r.dx - r.twist * p_.centroid.y(), r.dy + r.twist * p_.centroid.x(), L_ * r.twist);
+  w = Eigen::Vector3d(r.dx - r.twist * ref_.y(), r.dy + r.twist * ref_.x(), L_ * r.twist);
   return true;
 }
 

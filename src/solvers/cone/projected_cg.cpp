@@ -42,15 +42,16 @@ class ProjectedPreconditioner {
       apply_Minv(col, z);
       MG_.col(c) = z;
     }
-    gram_.compute(Gt_.transpose() * MG_);
+    if (Gt_.cols() > 0) gram_.compute(Gt_.transpose() * MG_);
   }
   const Eigen::MatrixXd& MG() const { return MG_; }
   const Eigen::LDLT<Eigen::MatrixXd>& gram() const { return gram_; }
   // g = Π M⁻¹ r.
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& g) {
     apply_Minv(r, z_pre_);
-    const Eigen::VectorXd c = gram_.solve(Gt_.transpose() * z_pre_);
     g = z_pre_;
+    if (Gt_.cols() == 0) return;  // no constraint: nothing to project out
+    const Eigen::VectorXd c = gram_.solve(Gt_.transpose() * z_pre_);
     g.noalias() -= MG_ * c;  // no temporary of the size of the system
   }
 
@@ -114,7 +115,9 @@ int ConeSolver::solve_projected_cg(double tolerance, Eigen::VectorXd& y, Eigen::
   ReducedStiffness K(p_.A, set_, sys_.Cdiag, n_);
   const Eigen::MatrixXd& MG = pre.MG();
   const Eigen::LDLT<Eigen::MatrixXd>& gram = pre.gram();
-  y = MG * gram.solve(r2);  // satisfies the constraints
+  const bool constrained = Gt.cols() > 0;
+  y = constrained ? Eigen::VectorXd(MG * gram.solve(r2))
+                  : Eigen::VectorXd::Zero(m);  // satisfies the constraints
   Eigen::VectorXd Ky(m), r(m), g(m), q(m);
   K.apply(y, Ky);
   r = Ky - r1;
@@ -147,6 +150,10 @@ int ConeSolver::solve_projected_cg(double tolerance, Eigen::VectorXd& y, Eigen::
   // is part of the convergence test, to 1e-10 of Σ g). The multipliers come from the recurred
   // residual r = Ky − r1: the correction to y is at rounding level, and its K product would cost
   // one more operator product per solve.
+  if (!constrained) {
+    dw.resize(0);
+    return it;
+  }
   y += MG * gram.solve(r2 - Gt.transpose() * y);
   dw = gram.solve(MG.transpose() * r);
   return it;
