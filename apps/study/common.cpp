@@ -34,6 +34,7 @@ SceneConfig row_scene(const SceneConfig& base, Method method, int n, bool& rings
   if (method == Method::axisym) {
     // The study records no field, and the rings have no operator to choose.
     scene.output.traction = scene.output.state = false;
+    scene.output.slip = scene.output.slip_accumulated = scene.output.dissipation_density = false;
     scene.solver.operator_kind = OperatorKind::automatic;
   }
   rings = resolved_method(scene) == Method::axisym;

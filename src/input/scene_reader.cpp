@@ -381,13 +381,14 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
     const Node list = *m.get("fields");
     const std::string key = m.path("fields");
     output.fields_mark = r.mark(list);
-    if (!list.IsSequence()) r.fail(list, key, "expected a list of traction, state, got " + describe(list));
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (r.word(list[i], item(key, i), "field", {"traction", "state"}) == 0)
-        output.traction = true;
-      else
-        output.state = true;
-    }
+    const std::vector<std::string> names = {"traction", "state", "slip", "slip_accumulated",
+                                            "dissipation_density"};
+    if (!list.IsSequence())
+      r.fail(list, key, "expected a list of " + join(names) + ", got " + describe(list));
+    bool* flags[] = {&output.traction, &output.state, &output.slip, &output.slip_accumulated,
+                     &output.dissipation_density};
+    for (std::size_t i = 0; i < list.size(); ++i)
+      *flags[r.word(list[i], item(key, i), "field", names)] = true;
   }
   if (m.has("compression")) {  // true: the default level; false (or 0): none; else a deflate level
     const Node c = *m.get("compression");

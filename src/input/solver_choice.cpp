@@ -20,7 +20,7 @@ Method resolved_method(const SceneConfig& scene) {
     throw InputError(
         s.rings_mark, "solver.rings",
         "must be between 2 and " + std::to_string(max_rings) + ", got " + std::to_string(s.rings));
-  const bool fields = scene.output.traction || scene.output.state;
+  const bool fields = scene.output.any_field();
   const std::string contact = axisymmetric_contact_obstacle(scene);
   const bool tangential = scene.history.tangential;
   const bool paper = s.method == Method::paper_lp || s.method == Method::paper_nlp;

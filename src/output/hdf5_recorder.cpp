@@ -45,6 +45,19 @@ class DeferStopSignals {
   bool active_ = false;
 };
 
+// Each slip field requested comes with its values, of the right size.
+void check_slip_fields(const std::string& path, const FieldsRequest& fields, const SlipFields& slip,
+                       Eigen::Index n) {
+  const auto check_one = [&](bool wanted, const Eigen::VectorXd* v, Eigen::Index size, const char* name) {
+    if (wanted && (!v || v->size() != size))
+      throw std::runtime_error("cannot write " + path + ": " + name + " needs " + std::to_string(size) +
+                               " values");
+  };
+  check_one(fields.slip, slip.slip, 2 * n, "slip");
+  check_one(fields.slip_accumulated, slip.slip_accumulated, n, "slip_accumulated");
+  check_one(fields.dissipation_density, slip.dissipation_density, n, "dissipation_density");
+}
+
 // The grid's arrays all hold one value per element, and fields need elements to hold.
 void check_grid(const std::string& path, const ContactGrid& grid, FieldsRequest fields) {
   const auto sized = [&](Eigen::Index size, const char* what) {
@@ -57,7 +70,7 @@ void check_grid(const std::string& path, const ContactGrid& grid, FieldsRequest 
   sized(grid.pressure.size(), "pressure");
   sized(grid.friction.size(), "friction");
   sized(grid.region.size(), "region");
-  if ((fields.traction || fields.state) && grid.size() == 0)
+  if (fields.any() && grid.size() == 0)
     throw std::runtime_error("cannot write " + path + ": fields requested for an empty grid");
   if (fields.compression < 0 || fields.compression > 9)
     throw std::runtime_error("cannot write " + path + ": deflate level " +
@@ -88,7 +101,7 @@ struct Hdf5Recorder::Impl {
   Handle file;
   Handle series_group, grid_group, fields_group;
   std::vector<Series> series;
-  Series traction, state;
+  Series traction, state, slip, slip_accumulated, dissipation_density;
   std::vector<std::int8_t> state_buffer;
 
   void create_series();
@@ -100,6 +113,9 @@ struct Hdf5Recorder::Impl {
     for (Series& s : series) ok = s.ds.reset() && ok;
     ok = traction.ds.reset() && ok;
     ok = state.ds.reset() && ok;
+    ok = slip.ds.reset() && ok;
+    ok = slip_accumulated.ds.reset() && ok;
+    ok = dissipation_density.ds.reset() && ok;
     ok = series_group.reset() && ok;
     ok = grid_group.reset() && ok;
     ok = fields_group.reset() && ok;
@@ -154,7 +170,7 @@ void Hdf5Recorder::Impl::write_grid(const ContactGrid& grid) {
 
 // /fields: one step per chunk, so each append writes whole chunks.
 void Hdf5Recorder::Impl::create_fields() {
-  if (!fields.traction && !fields.state) return;
+  if (!fields.any()) return;
   const auto n = static_cast<hsize_t>(elements);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   fields_group = check(H5Gcreate2(file.get(), "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
@@ -168,6 +184,16 @@ void Hdf5Recorder::Impl::create_fields() {
     write_string_attribute(state.ds.get(), "meaning", "0 stick, 1 slip", path);
     state_buffer.resize(n);
   }
+  if (fields.slip)
+    slip = create_extendible(fields_group.get(), "/fields", "slip", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 2},
+                             1, &nan, "m", path, fields.compression);
+  if (fields.slip_accumulated)
+    slip_accumulated = create_extendible(fields_group.get(), "/fields", "slip_accumulated", H5T_IEEE_F64LE,
+                                         H5T_NATIVE_DOUBLE, {n}, 1, &nan, "m", path, fields.compression);
+  if (fields.dissipation_density)
+    dissipation_density =
+        create_extendible(fields_group.get(), "/fields", "dissipation_density", H5T_IEEE_F64LE,
+                          H5T_NATIVE_DOUBLE, {n}, 1, &nan, "J/m^2", path, fields.compression);
 }
 
 Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
@@ -199,7 +225,7 @@ Hdf5Recorder::~Hdf5Recorder() {
 }
 
 void Hdf5Recorder::append(const std::vector<double>& row, const Eigen::VectorXd* traction,
-                          const Eigen::VectorXi* state) {
+                          const Eigen::VectorXi* state, const SlipFields& slip) {
   Impl& m = *impl_;
   if (m.file.get() < 0) throw std::runtime_error("cannot write " + m.path + ": file is closed");
   // Check everything before touching the file, so a bad call leaves all datasets equally long.
@@ -215,6 +241,7 @@ void Hdf5Recorder::append(const std::vector<double>& row, const Eigen::VectorXd*
                              " values");
   if (m.fields.state && (!state || state->size() != n))
     throw std::runtime_error("cannot write " + m.path + ": state needs " + std::to_string(n) + " values");
+  check_slip_fields(m.path, m.fields, slip, n);
 
   const DeferStopSignals defer;
   const hsize_t steps = m.steps + 1;
@@ -227,6 +254,10 @@ void Hdf5Recorder::append(const std::vector<double>& row, const Eigen::VectorXd*
       m.state_buffer[static_cast<std::size_t>(k)] = static_cast<std::int8_t>((*state)[k]);
     append_row(m.state, steps, m.state_buffer.data(), m.path);
   }
+  if (m.fields.slip) append_row(m.slip, steps, slip.slip->data(), m.path);
+  if (m.fields.slip_accumulated) append_row(m.slip_accumulated, steps, slip.slip_accumulated->data(), m.path);
+  if (m.fields.dissipation_density)
+    append_row(m.dissipation_density, steps, slip.dissipation_density->data(), m.path);
   m.steps = steps;
   // Metadata and chunks reach the operating system now: a killed run keeps this step.
   check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");

@@ -382,4 +382,22 @@ std::vector<double> MasingMemory::turning_points() const {
   return out;
 }
 
+// ---- Cattaneo–Mindlin ----
+
+double tangential_compliance(double G1, double nu1, double G2, double nu2) {
+  const auto term = [](double G, double nu) { return std::isinf(G) ? 0.0 : (2.0 - nu) / G; };
+  return term(G1, nu1) + term(G2, nu2);
+}
+
+double cattaneo_displacement(double Q, double f, double P, double a, double S) {
+  const double x = std::abs(Q) / (f * P);
+  if (x > 1.0) return std::copysign(std::numeric_limits<double>::infinity(), Q);
+  return std::copysign(3.0 * f * P * S / (16.0 * a) * (1.0 - std::cbrt((1.0 - x) * (1.0 - x))), Q);
+}
+
+double cattaneo_stick_radius(double Q, double f, double P, double a) {
+  const double x = std::abs(Q) / (f * P);
+  return x >= 1.0 ? 0.0 : a * std::cbrt(1.0 - x);
+}
+
 }  // namespace torslip::reference

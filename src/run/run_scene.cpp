@@ -74,7 +74,7 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
                        "solved as a one-dimensional problem in rings)");
   else if (sim.problem() && sim.solver().name() == "paper-lp" && !sim.problem()->symmetry.left_out().empty())
     left_out.push_back(sim.problem()->symmetry.left_out());
-  if (!scene.output.traction && !scene.output.state)
+  if (!scene.output.any_field())
     left_out.push_back("the per-element fields (output.fields asks for none): neither computed nor stored");
   else if (!scene.output.traction)
     left_out.push_back("the traction field (not in output.fields)");
@@ -190,7 +190,7 @@ class StepRecorder {
         traction_.segment<2>(2 * k) = state.F.segment<2>(2 * k) / traction_area_[k];
       tr = &traction_;
     }
-    hdf5_.append(row, tr, scene_.output.state ? &state.slip : nullptr);
+    hdf5_.append(row, tr, scene_.output.state ? &state.slip : nullptr, slip_fields(d));
     csv_.append(row);
     ++steps_;
     report_.step(d, gross_slip);
@@ -231,6 +231,21 @@ class StepRecorder {
     return row;
   }
 
+  // The slip fields asked for: the step's slip, and the running sums of its magnitude and of
+  // the frictional work per unit area (the element's square, as for the traction).
+  SlipFields slip_fields(const StepData& d) {
+    const OutputConfig& o = scene_.output;
+    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return {};
+    const int n = grid_.size();
+    if (slip_sum_.size() != n) slip_sum_ = work_density_ = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < n; ++k) {
+      slip_sum_[k] += d.slip->segment<2>(2 * k).norm();
+      work_density_[k] += (*d.work)[k] / traction_area_[k];
+    }
+    return {o.slip ? d.slip : nullptr, o.slip_accumulated ? &slip_sum_ : nullptr,
+            o.dissipation_density ? &work_density_ : nullptr};
+  }
+
   // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
   void append_channels(const StepData& d, std::vector<double>& row) const {
     const ContactState& state = *d.state;
@@ -249,7 +264,8 @@ class StepRecorder {
   const double total_area_;
   const double size_;  // m: the contact's size, for the centre of rotation's range
   Eigen::VectorXd traction_;
-  const Eigen::VectorXd traction_area_;  // m², what each element's force is divided by
+  const Eigen::VectorXd traction_area_;      // m², what each element's force is divided by
+  Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
   double max_twist_ = 0.0, dissipation_ = 0.0;
   std::size_t steps_ = 0;
 };
@@ -328,7 +344,9 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
-  const FieldsRequest fields{scene.output.traction, scene.output.state, scene.output.compression};
+  const OutputConfig& o = scene.output;
+  const FieldsRequest fields{o.traction,           o.state, o.compression, o.slip, o.slip_accumulated,
+                             o.dissipation_density};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);

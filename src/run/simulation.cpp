@@ -36,7 +36,16 @@ struct StepOutcome {
   int iterations = 0, substeps = 0, linear_iterations = 0;
   double residual = 0.0, dissipation = 0.0;
   RigidMotion increment;
+  Eigen::VectorXd slip, work;  // 2N, N: summed over the substeps
 };
+
+// The substep's slip and frictional work, per element, into the step's sums.
+void add_slip(const ContactState& s, StepOutcome& out) {
+  if (s.s.size() != out.slip.size() || s.F.size() != out.slip.size()) return;
+  out.slip += s.s;
+  for (Eigen::Index k = 0; k < out.work.size(); ++k)
+    out.work[k] += s.F.segment<2>(2 * k).dot(s.s.segment<2>(2 * k));
+}
 
 // The target halfway between two (every channel at its mean).
 StepTarget halfway(const StepTarget& a, const StepTarget& b) {
@@ -54,6 +63,7 @@ void solve_split(StepSolver& solver, const ContactState& from, const StepTarget&
   out.iterations += rep.iterations;
   out.linear_iterations += rep.linear_iterations;
   if (rep.converged && finite_state(trial)) {
+    add_slip(trial, out);
     to = std::move(trial);
     out.substeps += 1;
     out.residual = rep.residual;
@@ -246,6 +256,8 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
     const auto t0 = clock::now();
     ContactState next;
     StepOutcome out;
+    out.slip = Eigen::VectorXd::Zero(2 * grid_.size());
+    out.work = Eigen::VectorXd::Zero(grid_.size());
     solve_split(*solver_, state_, reached, target, 0, scene_.solver.max_bisections, next, out);
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (!out.converged) {
@@ -270,6 +282,8 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
     d.residual = out.residual;
     d.dissipation = dissipation;
     d.wall_time = wall;
+    d.slip = &out.slip;
+    d.work = &out.work;
     if (on_step) on_step(d);
   }
   return RunStatus::done;

@@ -148,10 +148,14 @@ struct SolverConfig {
 inline constexpr int default_compression = 4;
 
 struct OutputConfig {
-  std::string file;                       // HDF5, may be empty (no HDF5 output)
-  std::string csv;                        // may be empty (no CSV output)
-  bool traction = false;                  // /fields/traction
-  bool state = false;                     // /fields/state
+  std::string file;                  // HDF5, may be empty (no HDF5 output)
+  std::string csv;                   // may be empty (no CSV output)
+  bool traction = false;             // /fields/traction
+  bool state = false;                // /fields/state
+  bool slip = false;                 // /fields/slip, the step's slip increment per element
+  bool slip_accumulated = false;     // /fields/slip_accumulated, Σ |slip increment|
+  bool dissipation_density = false;  // /fields/dissipation_density, Σ F·slip / element area
+  bool any_field() const { return traction || state || slip || slip_accumulated || dissipation_density; }
   int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };

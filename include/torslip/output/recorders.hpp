@@ -19,14 +19,25 @@ struct Column {
 };
 
 struct FieldsRequest {
-  bool traction = false;  // /fields/traction: steps × elements × 2, Pa
-  bool state = false;     // /fields/state: steps × elements, 0 stick 1 slip
-  int compression = 0;    // deflate level 1-9 of the /fields datasets; 0 stores them as they are
+  bool traction = false;             // /fields/traction: steps × elements × 2, Pa
+  bool state = false;                // /fields/state: steps × elements, 0 stick 1 slip
+  int compression = 0;               // deflate level 1-9 of the /fields datasets; 0 stores them as they are
+  bool slip = false;                 // /fields/slip: steps × elements × 2, m
+  bool slip_accumulated = false;     // /fields/slip_accumulated: steps × elements, m
+  bool dissipation_density = false;  // /fields/dissipation_density: steps × elements, J/m²
+  bool any() const { return traction || state || slip || slip_accumulated || dissipation_density; }
 };
 
 // HDF5: /series/<column> (extendible 1-D), /grid/{x,y,area,pressure,friction,region},
 // /fields/* (deflate-compressed where FieldsRequest::compression asks), text and number
 // attributes on "/". Each append extends the datasets and flushes the file.
+// The slip fields of one step, each null where not requested.
+struct SlipFields {
+  const Eigen::VectorXd* slip = nullptr;                 // 2N, m, interleaved (x, y)
+  const Eigen::VectorXd* slip_accumulated = nullptr;     // N, m
+  const Eigen::VectorXd* dissipation_density = nullptr;  // N, J/m²
+};
+
 class Hdf5Recorder {
  public:
   Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
@@ -37,7 +48,8 @@ class Hdf5Recorder {
 
   // row: one value per column, in order. traction: 2N values in Pa (interleaved x, y);
   // state: N values 0/1. Either may be null when not requested.
-  void append(const std::vector<double>& row, const Eigen::VectorXd* traction, const Eigen::VectorXi* state);
+  void append(const std::vector<double>& row, const Eigen::VectorXd* traction, const Eigen::VectorXi* state,
+              const SlipFields& slip = {});
   // An attribute on "/", replaced where it exists: text, float64 or int64.
   void set_attribute(const std::string& name, const std::string& value);
   void set_number_attribute(const std::string& name, double value);

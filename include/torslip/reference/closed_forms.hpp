@@ -51,6 +51,15 @@ double uniform_stick_radius_at_twist(double gamma, double f, double P, double a,
 double uniform_moment_at_twist(double gamma, double f, double P, double a, double G);
 double uniform_cycle_dissipation(double c, double f, double P, double a, double G);
 
+// ---- Cattaneo–Mindlin: tangential force Q on a Hertz contact at constant P ----
+// S = (2 − ν1)/G1 + (2 − ν2)/G2, the tangential compliance sum (0 for a rigid body's term).
+double tangential_compliance(double G1, double nu1, double G2, double nu2);
+// Relative displacement on first loading (odd in Q): (3 f P S/(16 a)) [1 − (1 − |Q|/(fP))^(2/3)];
+// ±inf at |Q| > f P.
+double cattaneo_displacement(double Q, double f, double P, double a, double S);
+// Stick radius c = a (1 − |Q|/(fP))^(1/3) (0 at |Q| ≥ f P).
+double cattaneo_stick_radius(double Q, double f, double P, double a);
+
 // ---- Masing's rule with Jäger's memory (any odd virgin curve γ_v(M)) ----
 // Twist along a branch that started at the reversal (M_r, γ_r): γ_r ± 2 γ_v(|M − M_r|/2).
 double masing_branch(const std::function<double(double)>& virgin, double M_r, double gamma_r, double M);

@@ -45,13 +45,15 @@ struct StepData {
   std::size_t index = 0;
   Target target;
   const ContactState* state = nullptr;
-  RigidMotion increment;      // the step's rigid-motion increment
-  int iterations = 0;         // solver iterations, failed attempts included
-  int linear_iterations = 0;  // the cone solver's CG iterations on the finest grid, likewise
-  int substeps = 0;           // 1 unless the step was split
-  double residual = 0.0;      // of the recorded state
-  double dissipation = 0.0;   // cumulative, J
-  double wall_time = 0.0;     // s
+  RigidMotion increment;                  // the step's rigid-motion increment
+  int iterations = 0;                     // solver iterations, failed attempts included
+  int linear_iterations = 0;              // the cone solver's CG iterations on the finest grid, likewise
+  int substeps = 0;                       // 1 unless the step was split
+  double residual = 0.0;                  // of the recorded state
+  double dissipation = 0.0;               // cumulative, J
+  double wall_time = 0.0;                 // s
+  const Eigen::VectorXd* slip = nullptr;  // 2N: the step's slip increments, summed over its substeps, m
+  const Eigen::VectorXd* work = nullptr;  // N: the step's frictional work Σ F_k · s_k per element, J
 };
 
 // A scene made ready to run: grid, operator, problem, solver and the expanded history. On the
