@@ -163,7 +163,10 @@ void read_cycle_channels(const Reader& r, const Map& m, const ChannelNames& name
 
 // Whether any segment names the x or y channel.
 bool names_tangential(const std::vector<SegmentConfig>& segments) {
-  const auto any = [](const SideValues& v) { return v[side_x] || v[side_y]; };
+  // A channel named at 0 throughout is no tangential load.
+  const auto any = [](const SideValues& v) {
+    return v[side_x].value_or(0.0) != 0.0 || v[side_y].value_or(0.0) != 0.0;
+  };
   for (const auto& s : segments) {
     if (any(s.to_sides) || any(s.amplitude_sides) || any(s.mean_sides) || names_tangential(s.segments))
       return true;

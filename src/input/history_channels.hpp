@@ -41,7 +41,7 @@ ChannelEntry read_channels(const Reader& r, const Node& n, const std::string& ke
 // A cycle's amplitude, mean and phase maps: the torsion channel is driven where amplitude or
 // mean names it.
 void read_cycle_channels(const Reader& r, const Map& m, const ChannelNames& names, SegmentConfig& s);
-// Whether any segment names the x or y channel.
+// Whether any segment gives the x or y channel a value other than 0.
 bool names_tangential(const std::vector<SegmentConfig>& segments);
 
 // A `file` segment's `columns: {channel: column name}`, with the rows of the CSV history file.

@@ -110,7 +110,7 @@ inline constexpr long long max_history_steps = 10'000'000;
 struct HistoryConfig {
   Control control = Control::moment;
   Drive x = Drive::force, y = Drive::force;
-  // Whether the history names an x or y channel anywhere, or controls one by displacement: such a
+  // Whether the history gives an x or y channel a value other than 0, or controls one by displacement: such a
   // history needs the 2D grid (the ring path and the seed paper's solvers carry the moment alone).
   bool tangential = false;
   std::vector<SegmentConfig> segments;

@@ -128,7 +128,15 @@ class ConeSolver final : public StepSolver {
       if (zn > p_.g[k]) z *= p_.g[k] / zn;
       m += (Fk - z).squaredNorm();
     }
-    for (int j = 0; j < nw; ++j) m += eq_res[free[j]] * eq_res[free[j]];
+    // The force equations as one sum, then the moment (the same expressions as before the
+    // displacement channels, so that torsion-only runs round the same way).
+    bool eq[3] = {false, false, false};
+    for (int j = 0; j < nw; ++j) eq[free[j]] = true;
+    if (eq[0] && eq[1])
+      m += eq_res.head<2>().squaredNorm();
+    else if (eq[0] || eq[1])
+      m += eq[0] ? eq_res[0] * eq_res[0] : eq_res[1] * eq_res[1];
+    if (eq[2]) m += eq_res[2] * eq_res[2];
     return m;
   }
   // The rigid motion of w (at the reference point, rotation scaled by L) from the origin.
