@@ -77,9 +77,11 @@ TEST(ExtremeChannels, ForceJumpingAHundredfoldInOneStepMatchesTheRamp) {
   const Outcome ramp = run(20, "{x: force}", "    - ramp: {to: {Fx: 480.0}, steps: 40}\n");
   ASSERT_EQ(jump.status, RunStatus::done) << jump.message;
   ASSERT_EQ(ramp.status, RunStatus::done) << ramp.message;
-  // Monotonic loading along one direction: the slip never turns, so the end state does not depend
-  // on the steps taken (up to the solver's tolerance).
-  EXPECT_NEAR(jump.rows.back().dx, ramp.rows.back().dx, 1e-6 * ramp.rows.back().dx);
+  // Monotonic loading along one direction: the slip never reverses, so the end state hardly depends
+  // on the steps taken. At ν = 0.3 the slip has a small transverse part that turns as the slip
+  // annulus grows, which the one step follows along its chord: 2.5e-5 of dx here, where ν = 0
+  // (colinear slip) would leave only the solver's tolerance.
+  EXPECT_NEAR(jump.rows.back().dx, ramp.rows.back().dx, 1e-4 * ramp.rows.back().dx);
   EXPECT_NEAR(jump.rows.back().stick_area, ramp.rows.back().stick_area, 1e-9 * ramp.rows.back().stick_area);
 }
 
