@@ -135,7 +135,7 @@ TEST(BadInput, WrongTypes) {
                 "expected a number"},
            Case{"hexadecimal", replace(kValid, "steps: 2", "steps: 0x2"), 11, 30,
                 "history.segments[0].ramp.steps", "expected a number"},
-           Case{"map_for_word", replace(kValid, "control: moment", "control: {moment: 1}"), 9, 12,
+           Case{"list_for_word", replace(kValid, "control: moment", "control: [moment]"), 9, 12,
                 "history.control", "expected one of"},
            Case{"fields_not_a_list", kValid + "output: {fields: traction}\n", 12, 18, "output.fields",
                 "expected a list"},

@@ -235,7 +235,8 @@ TEST(RunReport, GrossSlipColumnAndLogUnderTwistControl) {
   std::ifstream in(r.csv);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header.substr(header.rfind(',') + 1), "gross_slip");
+  // After wall_time, before the load channels' columns (Fx, Fy, P, contact_radius).
+  EXPECT_NE(header.find(",wall_time,gross_slip,Fx,"), std::string::npos) << header;
   std::printf("[run_report] twist control: %d of 160 steps in gross slip, entered %d times, left %d times\n",
               in_gross_slip, entered, left);
 }

@@ -29,23 +29,15 @@ std::string wrong_channel(const std::string& key, const ChannelNames& names) {
                       key);
 }
 
-// P is a channel of a load-driven contact only, and (so far) stays at the contact's load.
+// P is a channel of a load-driven contact only, and a load the contact can be pressed with.
 void check_normal_load(const Reader& r, const Node& n, const std::string& key, const ChannelNames& names,
                        ChannelRole role, double P) {
   if (!names.hertz_load)
     r.fail(n, key,
            "P, the normal load, is a channel only of contact.hertz, whose pressure follows from the load; "
            "the regions of this contact prescribe their pressures, which a normal load cannot change");
-  if (role == ChannelRole::phase) return;
-  const double P0 = *names.hertz_load;
-  const double want = role == ChannelRole::amplitude ? 0.0 : P0;
-  if (std::abs(P - want) > 1e-12 * std::abs(P0)) {
-    std::ostringstream m;
-    m << "a normal load that changes during the history is not yet supported: P must stay at "
-         "contact.hertz.P = "
-      << P0 << " N" << (role == ChannelRole::amplitude ? " (a cycle's P amplitude must be 0)" : "");
-    r.fail(n, key, m.str());
-  }
+  if (role == ChannelRole::value && !(P > 0.0))
+    r.fail(n, key, "the normal load must be positive (a contact without load has no friction to carry)");
 }
 
 // The index of `name` among the CSV header's fields, if it is one of them.
@@ -162,6 +154,18 @@ void read_cycle_channels(const Reader& r, const Map& m, const ChannelNames& name
 }
 
 // Whether any segment names the x or y channel.
+bool changes_load(const std::vector<SegmentConfig>& segments, double P0) {
+  const auto differs = [&](const std::optional<double>& v, double want) { return v && *v != want; };
+  for (const auto& s : segments) {
+    if (differs(s.to_sides[side_normal], P0) || differs(s.mean_sides[side_normal], P0) ||
+        differs(s.amplitude_sides[side_normal], 0.0) || changes_load(s.segments, P0))
+      return true;
+    for (const auto& row : s.rows_sides)
+      if (differs(row[side_normal], P0)) return true;
+  }
+  return false;
+}
+
 bool names_tangential(const std::vector<SegmentConfig>& segments) {
   // A channel named at 0 throughout is no tangential load.
   const auto any = [](const SideValues& v) {
@@ -226,10 +230,9 @@ void read_file_columns(const Reader& r, const Node& columns, const std::string& 
       if (!v)
         throw InputError(Mark{name, lineno, fields[at[i]].second}, wanted[i].second,
                          "expected a number, got '" + fields[at[i]].first + "'");
-      if (wanted[i].first - 1 == side_normal && std::abs(*v - *names.hertz_load) > 1e-12 * *names.hertz_load)
+      if (wanted[i].first - 1 == side_normal && !(*v > 0.0))
         throw InputError(Mark{name, lineno, fields[at[i]].second}, wanted[i].second,
-                         "a normal load that changes during the history is not yet supported: P must stay at "
-                         "contact.hertz.P");
+                         "the normal load must be positive");
       if (wanted[i].first == 0)
         s.values.back() = *v;
       else

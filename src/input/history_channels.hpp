@@ -41,6 +41,8 @@ ChannelEntry read_channels(const Reader& r, const Node& n, const std::string& ke
 // A cycle's amplitude, mean and phase maps: the torsion channel is driven where amplitude or
 // mean names it.
 void read_cycle_channels(const Reader& r, const Map& m, const ChannelNames& names, SegmentConfig& s);
+// Whether any segment takes the normal load P away from P0 (the contact's load).
+bool changes_load(const std::vector<SegmentConfig>& segments, double P0);
 // Whether any segment gives the x or y channel a value other than 0.
 bool names_tangential(const std::vector<SegmentConfig>& segments);
 

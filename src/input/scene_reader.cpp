@@ -318,6 +318,7 @@ void read_history(const Reader& r, const Node& n, const ContactConfig& contact, 
   const Node list = m.require("segments");
   history.segments = read_segments(r, list, m.path("segments"), channel_names(history, contact));
   history.tangential = history.tangential || names_tangential(history.segments);
+  history.varying_load = contact.hertz && changes_load(history.segments, contact.hertz->P);
   double total = 0.0;
   for (const auto& s : history.segments) total += count_steps(s);
   if (total > static_cast<double>(max_history_steps)) {

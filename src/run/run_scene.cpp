@@ -208,12 +208,19 @@ class StepRecorder {
     double xc, yc, xs, ys;
     rotation_centre(state.motion, max_twist_, size_, xc, yc);
     rotation_centre(d.increment, max_twist_, size_, xs, ys);
-    std::vector<double> stick_area(n_regions_, 0.0);
-    double stick_total = 0.0;
+    std::vector<double> stick_area(n_regions_, 0.0), region_area = grid_.region_area;
+    double stick_total = 0.0, total_area = total_area_;
+    // Under a normal load that changes, over the contact at the step's load.
+    const Eigen::VectorXd& area = d.contact_area ? *d.contact_area : grid_.area;
+    if (d.contact_area) {
+      total_area = area.sum();
+      std::fill(region_area.begin(), region_area.end(), 0.0);
+      for (int k = 0; k < grid_.size(); ++k) region_area[grid_.region[k]] += area[k];
+    }
     for (int k = 0; k < grid_.size(); ++k)
       if (!state.slip[k]) {
-        stick_area[grid_.region[k]] += grid_.area[k];
-        stick_total += grid_.area[k];
+        stick_area[grid_.region[k]] += area[k];
+        stick_total += area[k];
       }
     std::vector<double> row = {double(d.index),
                                double(d.target.segment),
@@ -225,8 +232,8 @@ class StepRecorder {
                                yc,
                                xs,
                                ys,
-                               stick_total / total_area_};
-    for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / grid_.region_area[r]);
+                               stick_total / total_area};
+    for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / region_area[r]);
     row.insert(row.end(), {d.dissipation, double(d.iterations), double(d.substeps), d.residual, d.wall_time});
     return row;
   }

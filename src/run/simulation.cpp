@@ -3,6 +3,7 @@
 // finished step to the caller at once.
 #include "torslip/run/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -132,8 +133,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     solver_ = make_axisym_solver(*ring_problem_, scene_.solver);
     targets_ = expand_history(scene_.history, initial_channels(scene_));
   } else {
-    set_up_grid(compliance);
     targets_ = expand_history(scene_.history, initial_channels(scene_));
+    set_up_grid(compliance);
     set_up_grid_solver(compliance);
   }
   state_ = ContactState::unloaded(grid_.size());
@@ -160,7 +161,12 @@ void Simulation::set_up_rings(const Compliance& compliance) {
 
 // The 2D grid, its influence operator and the contact problem on them.
 void Simulation::set_up_grid(const Compliance& compliance) {
-  grid_ = build_grid(scene_);
+  // A normal load that changes: the grid covers the largest contact of the whole history.
+  SceneConfig largest = scene_;
+  if (scene_.history.varying_load)
+    for (const Target& t : targets_)
+      largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
+  grid_ = build_grid(largest);
   const OperatorKind kind = operator_kind(scene_.solver, grid_.size());
   if (kind == OperatorKind::dense) check_dense_memory(scene_, grid_.size());
   try {
@@ -170,6 +176,7 @@ void Simulation::set_up_grid(const Compliance& compliance) {
   }
   operator_name_ = A_->dense() ? "dense" : "fft";
   problem_ = std::make_unique<ContactProblem>(grid_, *A_);
+  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
   max_moment_ = problem_->max_moment;
   gross_slip_centre_ = problem_->gross_slip_centre;
   // A scene whose numbers overflow (a load of 1e300 N, a modulus of 1e-308 Pa) cannot be solved:
@@ -181,13 +188,25 @@ void Simulation::set_up_grid(const Compliance& compliance) {
         "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
 }
 
+void Simulation::set_normal_load(double P) {
+  Eigen::VectorXd force;
+  hertz_element_loads(scene_, grid_, P, load_area_, force);
+  problem_->set_normal_forces(force);
+  load_ = P;
+  max_moment_ = problem_->max_moment;
+  gross_slip_centre_ = problem_->gross_slip_centre;
+}
+
 // The step solver on the 2D grid's problem, and the histories a total formulation cannot follow.
 void Simulation::set_up_grid_solver(const Compliance& compliance) {
+  SolverConfig config = scene_.solver;
+  // The coarse grids of the nested start keep the friction bounds they were built with.
+  if (scene_.history.varying_load) config.nested_start = false;
   switch (method_) {
     case Method::automatic:
     case Method::axisym:  // resolved by the constructor
     case Method::cone:
-      solver_ = make_cone_solver(*problem_, scene_.solver, &compliance);
+      solver_ = make_cone_solver(*problem_, config, &compliance);
       break;
     case Method::paper_lp:
       solver_ = make_paper_lp_solver(*problem_, scene_.solver);
@@ -234,6 +253,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
   using clock = std::chrono::steady_clock;
   const Control control = scene_.history.control;
   state_ = ContactState::unloaded(grid_.size());
+  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
   double dissipation = 0.0;
   StepTarget reached = step_target(scene_.history, Target{});
   for (std::size_t i = 0; i < targets_.size(); ++i) {
@@ -242,6 +262,8 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       return RunStatus::interrupted;
     }
     const Target& tg = targets_[i];
+    // The step is solved with the friction bounds of its end load.
+    if (scene_.history.varying_load && tg.side[side_normal] != load_) set_normal_load(tg.side[side_normal]);
     if (control == Control::moment && std::abs(tg.value) >= max_moment_) {
       std::ostringstream m;
       m << std::setprecision(6) << "gross slip at step " << i << ": the target moment " << tg.value
@@ -284,6 +306,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
     d.wall_time = wall;
     d.slip = &out.slip;
     d.work = &out.work;
+    if (scene_.history.varying_load) d.contact_area = &load_area_;
     if (on_step) on_step(d);
   }
   return RunStatus::done;

@@ -91,7 +91,15 @@ std::string ContactSymmetry::left_out() const {
 
 ContactProblem::ContactProblem(const ContactGrid& grid_, const InfluenceOperator& A_) : grid(grid_), A(A_) {
   const int n = grid.size();
-  g = grid.friction.cwiseProduct(grid.P);
+  double self = 0.0;
+  for (int k = 0; k < n; ++k) self += A.self_block(k).trace() / 2.0;
+  rho = n / self;
+  set_normal_forces(grid.P);
+}
+
+void ContactProblem::set_normal_forces(const Eigen::VectorXd& P) {
+  const int n = grid.size();
+  g = grid.friction.cwiseProduct(P);
   const double G = g.sum();
   centroid = Eigen::Vector2d(grid.x.dot(g) / G, grid.y.dot(g) / G);
   double r2 = 0.0;
@@ -99,9 +107,6 @@ ContactProblem::ContactProblem(const ContactGrid& grid_, const InfluenceOperator
     r2 += g[k] * (std::pow(grid.x[k] - centroid.x(), 2) + std::pow(grid.y[k] - centroid.y(), 2));
   radius = std::sqrt(r2 / G);
   if (!(radius > 0.0)) radius = grid.h;  // a single element: any length scale will do
-  double self = 0.0;
-  for (int k = 0; k < n; ++k) self += A.self_block(k).trace() / 2.0;
-  rho = n / self;
   gross_slip_centre = fermat_weber(grid.x, grid.y, g, centroid, radius);
   if (g.allFinite()) {
     symmetry.mirror_y_line = lattice_symmetric(grid, g, centroid, false, true);
@@ -150,7 +155,8 @@ Residual contact_residual(const ContactProblem& p, const Eigen::VectorXd& F_old,
     const Eigen::Vector2d Fk(F[2 * k], F[2 * k + 1]);
     const Eigen::Vector2d sk(s[2 * k], s[2 * k + 1]);
     const double gk = p.g[k];
-    r.cone = std::max(r.cone, std::max(std::hypot(Fk.x(), Fk.y()) - gk, 0.0) / gk);
+    // Outside the current contact (g_k = 0) any force is a violation, on the mean bound's scale.
+    r.cone = std::max(r.cone, std::max(std::hypot(Fk.x(), Fk.y()) - gk, 0.0) / (gk > 0.0 ? gk : g_mean));
     Eigen::Vector2d z = Fk + p.rho * sk;
     const double zn = std::hypot(z.x(), z.y());  // no overflow at 1e200
     if (zn > gk) z *= gk / zn;

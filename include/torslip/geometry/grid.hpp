@@ -38,5 +38,9 @@ struct ContactGrid {
 ContactGrid build_grid(const SceneConfig& scene);
 ContactGrid build_grid(const std::vector<RegionConfig>& regions, const GridConfig& grid,
                        double default_friction);
+// A Hertz contact (scene.contact.hertz) at normal load P on `grid`, built for a load at least as
+// large: each element's area inside the contact circle and its normal force (0 outside), m², N.
+void hertz_element_loads(const SceneConfig& scene, const ContactGrid& grid, double P, Eigen::VectorXd& area,
+                         Eigen::VectorXd& force);
 
 }  // namespace torslip

@@ -113,6 +113,9 @@ struct HistoryConfig {
   // Whether the history gives an x or y channel a value other than 0, or controls one by displacement: such a
   // history needs the 2D grid (the ring path and the seed paper's solvers carry the moment alone).
   bool tangential = false;
+  // Whether the normal load P changes during the history (contact.hertz only): the 2D grid then
+  // covers the largest contact of the whole history.
+  bool varying_load = false;
   std::vector<SegmentConfig> segments;
   Mark mark;
 };

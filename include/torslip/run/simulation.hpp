@@ -54,6 +54,9 @@ struct StepData {
   double wall_time = 0.0;                 // s
   const Eigen::VectorXd* slip = nullptr;  // 2N: the step's slip increments, summed over its substeps, m
   const Eigen::VectorXd* work = nullptr;  // N: the step's frictional work Σ F_k · s_k per element, J
+  // N: each element's area inside the contact at the step's normal load (m²), where the load
+  // changes during the history; null: the grid's areas.
+  const Eigen::VectorXd* contact_area = nullptr;
 };
 
 // A scene made ready to run: grid, operator, problem, solver and the expanded history. On the
@@ -109,6 +112,10 @@ class Simulation {
   void set_up_rings(const Compliance& compliance);
   void set_up_grid(const Compliance& compliance);
   void set_up_grid_solver(const Compliance& compliance);
+  // A normal load that changes: the element loads at P, the friction bounds and the largest moment.
+  void set_normal_load(double P);
+  double load_ = 0.0;          // the normal load of the current friction bounds, N
+  Eigen::VectorXd load_area_;  // each element's area inside the contact at that load, m²
   // Under force control of x, y and torsion: whether the step's (Fx, Fy, M) is beyond the limit
   // surface (the message then says so, with the limit in that direction).
   bool beyond_limit_surface(std::size_t step, const StepTarget& target, std::string& message) const;

@@ -38,6 +38,9 @@ struct ContactSymmetry {
 // What every solver sees: the grid, its influence operator and the friction bounds.
 struct ContactProblem {
   ContactProblem(const ContactGrid& grid, const InfluenceOperator& A);
+  // The friction bounds f_k P_k of other element normal forces (a normal load that changes; 0
+  // outside the current contact), and everything that follows from them.
+  void set_normal_forces(const Eigen::VectorXd& P);
   const ContactGrid& grid;
   const InfluenceOperator& A;
   Eigen::VectorXd g;         // friction bound f_k P_k, N

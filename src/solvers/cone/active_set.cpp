@@ -17,6 +17,14 @@ void ConeSolver::classify(const Iterate& x, bool elastic_predictor) {
     const Eigen::Vector2d Fk(F[2 * k], F[2 * k + 1]);
     const Eigen::Vector2d z = Fk + p_.rho * Eigen::Vector2d(s[2 * k], s[2 * k + 1]);
     const double zn = std::hypot(z.x(), z.y());  // no overflow at 1e200
+    if (p_.g[k] == 0.0) {
+      // Outside the current contact: no unknown, the force goes to 0 (an element that leaves the
+      // contact gives its traction up).
+      a.is_slip[k] = 1;
+      a.lambda[k] = 0.0;
+      a.d0.segment<2>(2 * k) = -Fk;
+      continue;
+    }
     if (zn <= p_.g[k] || elastic_predictor) {
       a.is_slip[k] = 0;
       a.col_el.push_back(k), a.col_v.emplace_back(1.0, 0.0);
@@ -58,6 +66,8 @@ void ConeSolver::assemble(const Step& step, const Iterate& x) {
 Eigen::VectorXd ConeSolver::full_step(const Eigen::VectorXd& F, const Eigen::VectorXd& y) const {
   const ActiveSet& a = set_;
   Eigen::VectorXd F_full = F;
+  for (int k = 0; k < n_; ++k)
+    if (p_.g[k] == 0.0) F_full.segment<2>(2 * k).setZero();
   for (int j = 0; j < a.size(); ++j) {
     const int k = a.col_el[j];
     if (!a.is_slip[k]) {

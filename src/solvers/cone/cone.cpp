@@ -191,7 +191,7 @@ void ConeSolver::finish(const Step& step, const Iterate& x, int iterations, Step
     const Eigen::Vector2d Fk(F[2 * k], F[2 * k + 1]);
     const Eigen::Vector2d sk(next.s[2 * k], next.s[2 * k + 1]);
     const Eigen::Vector2d z = Fk + p_.rho * sk;
-    next.slip[k] = std::hypot(z.x(), z.y()) > p_.g[k] ? 1 : 0;
+    next.slip[k] = std::hypot(z.x(), z.y()) > p_.g[k] && p_.g[k] > 0.0 ? 1 : 0;  // 0 outside the contact
     rep.dissipation += Fk.dot(sk);
   }
   const ContactState& prev = step.prev;
