@@ -101,10 +101,13 @@ TEST_F(Config, ChannelErrorsNameTheirPlace) {
                "scene.yaml:11:19", "history.segments[0].ramp.to.twist", "makes it M");
   expect_error(scene_with("  control: {x: sideways}\n  segments:\n    - ramp: {to: 0.1, steps: 1}\n"),
                "scene.yaml:9:16", "history.control.x", "unknown control 'sideways'");
-  expect_error(scene_with(head + "    - ramp: {to: {P: 1000.0}, steps: 1}\n"), "scene.yaml:11:22",
-               "history.segments[0].ramp.to.P", "not yet supported");
-  expect_error(scene_with(head + "    - cycle: {amplitude: {P: 10.0}, cycles: 1, steps_per_cycle: 4}\n"),
-               "scene.yaml:11:30", "history.segments[0].cycle.amplitude.P", "not yet supported");
+  expect_error(scene_with(head + "    - ramp: {to: {P: -5.0}, steps: 1}\n"), "scene.yaml:11:22",
+               "history.segments[0].ramp.to.P", "must be positive");
+  // A load that changes is taken on the 2D grid.
+  const SceneConfig varying =
+      parse(scene_with(head + "    - cycle: {amplitude: {P: 10.0}, cycles: 1, steps_per_cycle: 4}\n"));
+  EXPECT_TRUE(varying.history.varying_load);
+  EXPECT_EQ(resolved_method(varying), Method::cone);
   // Prescribed pressures: no normal load to change.
   const std::string regions = replaced(
       kSpheres, "  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}",
