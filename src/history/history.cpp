@@ -1,6 +1,7 @@
 #include "torslip/history/history.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -85,6 +86,7 @@ std::optional<double> cycle_value(const SegmentConfig& s, int c, int j, long lon
 void expand(const SegmentConfig& s, int segment, Target& current, std::vector<Target>& out) {
   const auto push = [&](Target t) {
     t.segment = segment;
+    t.time = std::numeric_limits<double>::quiet_NaN();  // a file's record time is set after the push
     out.push_back(t);
     current = t;
   };
@@ -125,6 +127,8 @@ void expand(const SegmentConfig& s, int segment, Target& current, std::vector<Ta
         for (int c = 0; c < n_all; ++c)
           if (const auto v = named_row(s, i, c)) channel(t, c) = *v;
         push(t);
+        if (s.kind == SegmentConfig::Kind::file && !s.record_times.empty())
+          out.back().time = s.record_times[i];
       }
       break;
     case SegmentConfig::Kind::repeat:
@@ -134,7 +138,15 @@ void expand(const SegmentConfig& s, int segment, Target& current, std::vector<Ta
   }
 }
 
+bool has_times(const std::vector<SegmentConfig>& segments) {
+  for (const SegmentConfig& s : segments)
+    if (!s.record_times.empty() || has_times(s.segments)) return true;
+  return false;
+}
+
 }  // namespace
+
+bool history_has_times(const HistoryConfig& history) { return has_times(history.segments); }
 
 std::vector<Target> expand_history(const HistoryConfig& history, const std::array<double, n_sides>& start) {
   std::vector<Target> targets;

@@ -239,17 +239,17 @@ void read_segment_body(const Reader& r, const Node& body, const std::string& bp,
       }
       break;
     }
-    case SegmentConfig::Kind::file: {
-      const Map m(r, body, bp, {"path", "columns"});
-      const Node p = m.require("path");
-      s.path = r.text(p, m.path("path"));
-      if (s.path.empty()) r.fail(p, m.path("path"), "the path is empty");
-      if (m.has("columns"))
+    case SegmentConfig::Kind::file:
+      if (body.IsMap() && body["columns"]) {  // several channels, by column name
+        const Map m(r, body, bp, {"path", "columns"});
+        const Node p = m.require("path");
+        s.path = r.text(p, m.path("path"));
+        if (s.path.empty()) r.fail(p, m.path("path"), "the path is empty");
         read_file_columns(r, *m.get("columns"), m.path("columns"), p, m.path("path"), names, s);
-      else
-        s.values = read_history_file(r, p, m.path("path"), s.path);
+      } else {
+        read_file_segment(r, body, bp, s);
+      }
       break;
-    }
     case SegmentConfig::Kind::repeat: {
       const Map m(r, body, bp, {"times", "segments"});
       s.times = m.integer("times", 1);

@@ -1,6 +1,7 @@
 // The load history: segments of the scene expanded into one target per step.
 #pragma once
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "torslip/input/scene.hpp"
@@ -12,6 +13,8 @@ struct Target {
   int segment = 0;     // index of the top-level history segment the step belongs to
   // x (Fx, N, or dx, m), y (Fy or dy) and the normal load P (N), by enum Side.
   std::array<double, n_sides> side{};
+  // The record's time (s) of a step read from a history file with a `time` column; NaN otherwise.
+  double time = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Expands the segments, starting from the unloaded state (value 0).
@@ -24,5 +27,8 @@ struct Target {
 // channels' values before the first step (P starts at the contact's load).
 std::vector<Target> expand_history(const HistoryConfig& history,
                                    const std::array<double, n_sides>& start = {});
+
+// Does some `file` segment (inside a `repeat` too) give its steps times?
+bool history_has_times(const HistoryConfig& history);
 
 }  // namespace torslip
