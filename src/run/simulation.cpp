@@ -341,8 +341,13 @@ DrivenStep Simulation::step(const Target& target) {
   const auto t0 = clock::now();
   ContactState next;
   StepOutcome o;
-  solve_split(*solver_, state_, driven_value_, target.value, control, 0, scene_.solver.max_bisections, next,
-              o);
+  // The other channels' split halves run from their end values (a caller's step is one target).
+  Target from = target;
+  from.value = driven_value_;
+  if (scene_.history.varying_load && target.side[side_normal] != load_)
+    set_normal_load(target.side[side_normal]);
+  solve_split(*solver_, state_, step_target(scene_.history, from), step_target(scene_.history, target), 0,
+              scene_.solver.max_bisections, next, o);
   if (!o.converged) {
     out.status = RunStatus::solver_failed;
     out.message = "solver failed at step " + std::to_string(driven_steps_) + ", after splitting it " +
