@@ -15,6 +15,7 @@
 
 #include "run_report.hpp"
 #include "torslip/analysis/run_cycles.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -37,8 +38,9 @@ std::string output_path(const std::string& option, const std::string& from_scene
 }
 
 // The series of both files, one value per step (docs/OUTPUT.md); time where a history file gives
-// times, gross_slip under twist control, last so that the other columns keep their places.
-std::vector<Column> series_columns(int n_regions, Control control, bool times) {
+// times, gross_slip under twist control; the load channels Fx, Fy, P (and a Hertz contact's
+// radius) last, so that the other columns keep their places.
+std::vector<Column> series_columns(int n_regions, Control control, bool times, bool hertz) {
   std::vector<Column> columns = {{"step", true, "1"},
                                  {"segment", true, "1"},
                                  {"M", false, "N*m"},
@@ -58,6 +60,10 @@ std::vector<Column> series_columns(int n_regions, Control control, bool times) {
   columns.push_back({"wall_time", false, "s"});
   if (times) columns.push_back({"time", false, "s"});
   if (control == Control::twist) columns.push_back({"gross_slip", true, "1"});
+  columns.push_back({"Fx", false, "N"});
+  columns.push_back({"Fy", false, "N"});
+  columns.push_back({"P", false, "N"});
+  if (hertz) columns.push_back({"contact_radius", false, "m"});
   return columns;
 }
 
@@ -70,7 +76,7 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
                        "solved as a one-dimensional problem in rings)");
   else if (sim.problem() && sim.solver().name() == "paper-lp" && !sim.problem()->symmetry.left_out().empty())
     left_out.push_back(sim.problem()->symmetry.left_out());
-  if (!scene.output.traction && !scene.output.state)
+  if (!scene.output.any_field())
     left_out.push_back("the per-element fields (output.fields asks for none): neither computed nor stored");
   else if (!scene.output.traction)
     left_out.push_back("the traction field (not in output.fields)");
@@ -164,9 +170,11 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
 }
 
 // Centre of rotation: where the rigid motion's displacement vanishes; undefined (NaN) when the
-// rotation is zero against the largest twist seen so far (a pure translation or none).
-void rotation_centre(const RigidMotion& m, double max_twist, double& xc, double& yc) {
-  if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0) {
+// rotation is zero against the largest twist seen so far, or so small that the centre lies more
+// than 1e9 contact sizes away (a translation under a tangential load, rounding in its twist).
+void rotation_centre(const RigidMotion& m, double max_twist, double size, double& xc, double& yc) {
+  if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0 &&
+      std::abs(m.twist) * size > 1e-9 * std::hypot(m.dx, m.dy)) {
     xc = 0.0 - m.dy / m.twist;  // 0.0 − : an exact zero prints as 0, not −0
     yc = m.dx / m.twist;
   } else {
@@ -188,6 +196,7 @@ class StepRecorder {
         times_(history_has_times(scene.history)),
         n_regions_(static_cast<int>(grid.region_area.size())),
         total_area_(grid.area.sum()),
+        size_(std::sqrt(total_area_)),
         traction_(2 * grid.size()),
         // A square element's force is spread over its whole square; a ring's all round its annulus.
         traction_area_(rings ? grid.area : Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)) {}
@@ -198,13 +207,14 @@ class StepRecorder {
     std::vector<double> row = series_row(d);
     if (times_) row.push_back(d.target.time);
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
+    append_channels(d, row);
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
         traction_.segment<2>(2 * k) = state.F.segment<2>(2 * k) / traction_area_[k];
       tr = &traction_;
     }
-    hdf5_.append(row, tr, scene_.output.state ? &state.slip : nullptr);
+    hdf5_.append(row, tr, scene_.output.state ? &state.slip : nullptr, slip_fields(d));
     csv_.append(row);
     ++steps_;
     report_.step(d, gross_slip);
@@ -220,14 +230,21 @@ class StepRecorder {
     max_twist_ = std::max(max_twist_, std::abs(state.motion.twist));
     dissipation_ = d.dissipation;
     double xc, yc, xs, ys;
-    rotation_centre(state.motion, max_twist_, xc, yc);
-    rotation_centre(d.increment, max_twist_, xs, ys);
-    std::vector<double> stick_area(n_regions_, 0.0);
-    double stick_total = 0.0;
+    rotation_centre(state.motion, max_twist_, size_, xc, yc);
+    rotation_centre(d.increment, max_twist_, size_, xs, ys);
+    std::vector<double> stick_area(n_regions_, 0.0), region_area = grid_.region_area;
+    double stick_total = 0.0, total_area = total_area_;
+    // Under a normal load that changes, over the contact at the step's load.
+    const Eigen::VectorXd& area = d.contact_area ? *d.contact_area : grid_.area;
+    if (d.contact_area) {
+      total_area = area.sum();
+      std::fill(region_area.begin(), region_area.end(), 0.0);
+      for (int k = 0; k < grid_.size(); ++k) region_area[grid_.region[k]] += area[k];
+    }
     for (int k = 0; k < grid_.size(); ++k)
       if (!state.slip[k]) {
-        stick_area[grid_.region[k]] += grid_.area[k];
-        stick_total += grid_.area[k];
+        stick_area[grid_.region[k]] += area[k];
+        stick_total += area[k];
       }
     std::vector<double> row = {double(d.index),
                                double(d.target.segment),
@@ -239,10 +256,34 @@ class StepRecorder {
                                yc,
                                xs,
                                ys,
-                               stick_total / total_area_};
-    for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / grid_.region_area[r]);
+                               stick_total / total_area};
+    for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / region_area[r]);
     row.insert(row.end(), {d.dissipation, double(d.iterations), double(d.substeps), d.residual, d.wall_time});
     return row;
+  }
+
+  // The slip fields asked for: the step's slip, and the running sums of its magnitude and of
+  // the frictional work per unit area (the element's square, as for the traction).
+  SlipFields slip_fields(const StepData& d) {
+    const OutputConfig& o = scene_.output;
+    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return {};
+    const int n = grid_.size();
+    if (slip_sum_.size() != n) slip_sum_ = work_density_ = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < n; ++k) {
+      slip_sum_[k] += d.slip->segment<2>(2 * k).norm();
+      work_density_[k] += (*d.work)[k] / traction_area_[k];
+    }
+    return {o.slip ? d.slip : nullptr, o.slip_accumulated ? &slip_sum_ : nullptr,
+            o.dissipation_density ? &work_density_ : nullptr};
+  }
+
+  // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
+  void append_channels(const StepData& d, std::vector<double>& row) const {
+    const ContactState& state = *d.state;
+    const auto& hertz = scene_.contact.hertz;
+    const double P = hertz ? d.target.side[side_normal] : grid_.P.sum();
+    row.insert(row.end(), {state.Fx, state.Fy, P});
+    if (hertz) row.push_back(hertz_spheres(scene_.body1, scene_.body2, hertz->R1, hertz->R2, P).a);
   }
 
   const SceneConfig& scene_;
@@ -253,8 +294,10 @@ class StepRecorder {
   const bool times_;  // the series has a time column
   const int n_regions_;
   const double total_area_;
+  const double size_;  // m: the contact's size, for the centre of rotation's range
   Eigen::VectorXd traction_;
-  const Eigen::VectorXd traction_area_;  // m², what each element's force is divided by
+  const Eigen::VectorXd traction_area_;      // m², what each element's force is divided by
+  Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
   double max_twist_ = 0.0, dissipation_ = 0.0;
   std::size_t steps_ = 0;
 };
@@ -312,7 +355,13 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
     if (!state.slip[k]) stick_area += grid.area[k];
   log << std::setprecision(6) << "  final: M = " << state.M << " N*m, twist = " << state.motion.twist
       << " rad, stick fraction " << stick_area / grid.area.sum() << ", dissipation " << dissipation << " J\n";
-  const std::optional<SceneReference> ref = scene.contact.hertz ? scene_reference(scene) : std::nullopt;
+  if (scene.history.tangential)
+    log << "         Fx = " << state.Fx << " N, Fy = " << state.Fy << " N, dx = " << state.motion.dx
+        << " m, dy = " << state.motion.dy << " m\n";
+  // The torsion references hold without a tangential load only.
+  const bool torsion_only = !scene.history.tangential && !scene.history.varying_load;
+  const std::optional<SceneReference> ref =
+      scene.contact.hertz && torsion_only ? scene_reference(scene) : std::nullopt;
   if (ref) print_reference(log, *ref, sim, stick_area);
 }
 
@@ -321,13 +370,16 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const std::vector<Column> columns = series_columns(static_cast<int>(grid.region_area.size()),
-                                                     scene.history.control, history_has_times(scene.history));
+  const std::vector<Column> columns =
+      series_columns(static_cast<int>(grid.region_area.size()), scene.history.control,
+                     history_has_times(scene.history), scene.contact.hertz.has_value());
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
-  const FieldsRequest fields{scene.output.traction, scene.output.state, scene.output.compression};
+  const OutputConfig& o = scene.output;
+  const FieldsRequest fields{o.traction,           o.state, o.compression, o.slip, o.slip_accumulated,
+                             o.dissipation_density};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
@@ -365,7 +417,9 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
     message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.targets().size()) +
                " steps in " + h5 + " and " + csv;
   close_files(*hdf5, *csv_rec, status_name(status), message);
-  write_reference_group(h5, scene, sim.targets());
+  // The torsion references hold without a tangential load or a changing normal load only.
+  if (!scene.history.tangential && !scene.history.varying_load)
+    write_reference_group(h5, scene, sim.targets());
   write_cycles_group(h5, scene.history.control == Control::twist);
   if (status != RunStatus::done) {
     err << "torslip: " << message << "\n";

@@ -63,9 +63,28 @@ struct GridConfig {
 };
 
 enum class Control { moment, twist };
+// What an x or y channel prescribes: the net tangential force on body 1 (N) or body 1's rigid
+// translation against body 2 at the origin (m).
+enum class Drive { force, displacement };
+
+// The load channels besides torsion, by index into SideValues: x (Fx or dx), y (Fy or dy) and
+// the normal load P.
+enum Side { side_x = 0, side_y = 1, side_normal = 2 };
+inline constexpr int n_sides = 3;
+// A segment's values for those channels; nullopt where the segment does not name the channel
+// (which then holds its value).
+using SideValues = std::array<std::optional<double>, n_sides>;
 
 struct SegmentConfig {
   enum class Kind { ramp, hold, cycle, table, file, repeat } kind = Kind::ramp;
+  // The torsion channel (M or twist) is in `to`, `amplitude`, `mean`, `torsion_phase` and
+  // `values`; the others in the *_sides members. `torsion` is false where a ramp or cycle does not
+  // name the torsion channel, which then holds its value; in `values` a NaN marks a table row or
+  // file line that does not name it.
+  bool torsion = true;
+  SideValues to_sides, amplitude_sides, mean_sides, phase_sides;
+  double torsion_phase = 0.0;          // cycle, rad
+  std::vector<SideValues> rows_sides;  // table, file: one per entry of `values` (empty: none named)
   // ramp
   double to = 0.0;
   int steps = 0;  // ramp, hold
@@ -92,6 +111,13 @@ inline constexpr long long max_history_steps = 10'000'000;
 
 struct HistoryConfig {
   Control control = Control::moment;
+  Drive x = Drive::force, y = Drive::force;
+  // Whether the history gives an x or y channel a value other than 0, or controls one by displacement: such a
+  // history needs the 2D grid (the ring path and the seed paper's solvers carry the moment alone).
+  bool tangential = false;
+  // Whether the normal load P changes during the history (contact.hertz only): the 2D grid then
+  // covers the largest contact of the whole history.
+  bool varying_load = false;
   std::vector<SegmentConfig> segments;
   Mark mark;
 };
@@ -127,10 +153,14 @@ struct SolverConfig {
 inline constexpr int default_compression = 4;
 
 struct OutputConfig {
-  std::string file;                       // HDF5, may be empty (no HDF5 output)
-  std::string csv;                        // may be empty (no CSV output)
-  bool traction = false;                  // /fields/traction
-  bool state = false;                     // /fields/state
+  std::string file;                  // HDF5, may be empty (no HDF5 output)
+  std::string csv;                   // may be empty (no CSV output)
+  bool traction = false;             // /fields/traction
+  bool state = false;                // /fields/state
+  bool slip = false;                 // /fields/slip, the step's slip increment per element
+  bool slip_accumulated = false;     // /fields/slip_accumulated, Σ |slip increment|
+  bool dissipation_density = false;  // /fields/dissipation_density, Σ F·slip / element area
+  bool any_field() const { return traction || state || slip || slip_accumulated || dissipation_density; }
   int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };

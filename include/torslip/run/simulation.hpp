@@ -20,7 +20,7 @@ struct RingProblem;
 // maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
 enum class RunStatus {
   done,           // every step of the history finished
-  gross_slip,     // moment control: a target at or beyond the largest moment the contact carries
+  gross_slip,     // force and moment control: a target at or beyond the loads the contact carries
   solver_failed,  // a step did not converge, even split max_bisections times
   interrupted     // interrupted() said stop, between two steps
 };
@@ -45,13 +45,18 @@ struct StepData {
   std::size_t index = 0;
   Target target;
   const ContactState* state = nullptr;
-  RigidMotion increment;      // the step's rigid-motion increment
-  int iterations = 0;         // solver iterations, failed attempts included
-  int linear_iterations = 0;  // the cone solver's CG iterations on the finest grid, likewise
-  int substeps = 0;           // 1 unless the step was split
-  double residual = 0.0;      // of the recorded state
-  double dissipation = 0.0;   // cumulative, J
-  double wall_time = 0.0;     // s
+  RigidMotion increment;                  // the step's rigid-motion increment
+  int iterations = 0;                     // solver iterations, failed attempts included
+  int linear_iterations = 0;              // the cone solver's CG iterations on the finest grid, likewise
+  int substeps = 0;                       // 1 unless the step was split
+  double residual = 0.0;                  // of the recorded state
+  double dissipation = 0.0;               // cumulative, J
+  double wall_time = 0.0;                 // s
+  const Eigen::VectorXd* slip = nullptr;  // 2N: the step's slip increments, summed over its substeps, m
+  const Eigen::VectorXd* work = nullptr;  // N: the step's frictional work Σ F_k · s_k per element, J
+  // N: each element's area inside the contact at the step's normal load (m²), where the load
+  // changes during the history; null: the grid's areas.
+  const Eigen::VectorXd* contact_area = nullptr;
 };
 
 // One step driven by the caller (Simulation::step): how it ended and, when done, its data.
@@ -130,6 +135,13 @@ class Simulation {
   void set_up_rings(const Compliance& compliance);
   void set_up_grid(const Compliance& compliance);
   void set_up_grid_solver(const Compliance& compliance);
+  // A normal load that changes: the element loads at P, the friction bounds and the largest moment.
+  void set_normal_load(double P);
+  double load_ = 0.0;          // the normal load of the current friction bounds, N
+  Eigen::VectorXd load_area_;  // each element's area inside the contact at that load, m²
+  // Under force control of x, y and torsion: whether the step's (Fx, Fy, M) is beyond the limit
+  // surface (the message then says so, with the limit in that direction).
+  bool beyond_limit_surface(std::size_t step, const StepTarget& target, std::string& message) const;
 };
 
 }  // namespace torslip
