@@ -3,6 +3,7 @@
 // finished step to the caller at once.
 #include "torslip/run/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -38,15 +39,34 @@ struct StepOutcome {
   int iterations = 0, substeps = 0, linear_iterations = 0;
   double residual = 0.0, dissipation = 0.0;
   RigidMotion increment;
+  Eigen::VectorXd slip, work;  // 2N, N: summed over the substeps
 };
 
-void solve_split(StepSolver& solver, const ContactState& from, double from_value, double to_value,
-                 Control control, int depth, int max_depth, ContactState& to, StepOutcome& out) {
+// The substep's slip and frictional work, per element, into the step's sums.
+void add_slip(const ContactState& s, StepOutcome& out) {
+  if (s.s.size() != out.slip.size() || s.F.size() != out.slip.size()) return;
+  out.slip += s.s;
+  for (Eigen::Index k = 0; k < out.work.size(); ++k)
+    out.work[k] += s.F.segment<2>(2 * k).dot(s.s.segment<2>(2 * k));
+}
+
+// The target halfway between two (every channel at its mean).
+StepTarget halfway(const StepTarget& a, const StepTarget& b) {
+  StepTarget m = b;
+  m.value = 0.5 * (a.value + b.value);
+  m.x = 0.5 * (a.x + b.x);
+  m.y = 0.5 * (a.y + b.y);
+  return m;
+}
+
+void solve_split(StepSolver& solver, const ContactState& from, const StepTarget& from_target,
+                 const StepTarget& to_target, int depth, int max_depth, ContactState& to, StepOutcome& out) {
   ContactState trial;
-  const StepReport rep = solver.solve(from, {control, to_value}, trial);
+  const StepReport rep = solver.solve(from, to_target, trial);
   out.iterations += rep.iterations;
   out.linear_iterations += rep.linear_iterations;
   if (rep.converged && finite_state(trial)) {
+    add_slip(trial, out);
     to = std::move(trial);
     out.substeps += 1;
     out.residual = rep.residual;
@@ -62,11 +82,11 @@ void solve_split(StepSolver& solver, const ContactState& from, double from_value
     out.residual = rep.residual;
     return;
   }
-  const double mid = 0.5 * (from_value + to_value);
+  const StepTarget mid = halfway(from_target, to_target);
   ContactState half;
-  solve_split(solver, from, from_value, mid, control, depth + 1, max_depth, half, out);
+  solve_split(solver, from, from_target, mid, depth + 1, max_depth, half, out);
   if (!out.converged) return;
-  solve_split(solver, half, mid, to_value, control, depth + 1, max_depth, to, out);
+  solve_split(solver, half, mid, to_target, depth + 1, max_depth, to, out);
 }
 
 // The operator `solver.operator` asks for; auto weighs the cost per load step (automatic_operator).
@@ -89,6 +109,18 @@ void check_dense_memory(const SceneConfig& scene, int elements) {
   if (!shortfall.empty()) throw InputError(scene.grid.mark, "grid", shortfall);
 }
 
+// The side channels before the first step: no tangential load, P at the contact's load.
+std::array<double, n_sides> initial_channels(const SceneConfig& scene) {
+  std::array<double, n_sides> start{};
+  if (scene.contact.hertz) start[side_normal] = scene.contact.hertz->P;
+  return start;
+}
+
+// The step problem's target for a history target.
+StepTarget step_target(const HistoryConfig& h, const Target& t) {
+  return {h.control, t.value, h.x, h.y, t.side[side_x], t.side[side_y]};
+}
+
 }  // namespace
 
 Simulation::~Simulation() = default;
@@ -101,10 +133,10 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   if (method_ == Method::axisym) {
     set_up_rings(compliance);
     solver_ = make_axisym_solver(*ring_problem_, scene_.solver);
-    targets_ = expand_history(scene_.history);
+    targets_ = expand_history(scene_.history, initial_channels(scene_));
   } else {
+    targets_ = expand_history(scene_.history, initial_channels(scene_));
     set_up_grid(compliance);
-    targets_ = expand_history(scene_.history);
     set_up_grid_solver(compliance);
   }
   state_ = ContactState::unloaded(grid_.size());
@@ -133,11 +165,16 @@ void Simulation::set_up_rings(const Compliance& compliance) {
 
 // The 2D grid, its influence operator and the contact problem on them.
 void Simulation::set_up_grid(const Compliance& compliance) {
-  if (scene_.contact.profile) {
+  if (scene_.contact.profile) {  // the contact and its pressure from the normal solve (constant P)
     profile_ = std::make_unique<ProfileContact>(profile_contact(scene_));
     grid_ = profile_->grid;
   } else {
-    grid_ = build_grid(scene_);
+    // A normal load that changes: the grid covers the largest contact of the whole history.
+    SceneConfig largest = scene_;
+    if (scene_.history.varying_load)
+      for (const Target& t : targets_)
+        largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
+    grid_ = build_grid(largest);
   }
   const OperatorKind kind = operator_kind(scene_.solver, grid_.size());
   if (kind == OperatorKind::dense) check_dense_memory(scene_, grid_.size());
@@ -148,6 +185,7 @@ void Simulation::set_up_grid(const Compliance& compliance) {
   }
   operator_name_ = A_->dense() ? "dense" : "fft";
   problem_ = std::make_unique<ContactProblem>(grid_, *A_);
+  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
   max_moment_ = problem_->max_moment;
   gross_slip_centre_ = problem_->gross_slip_centre;
   // A scene whose numbers overflow (a load of 1e300 N, a modulus of 1e-308 Pa) cannot be solved:
@@ -159,13 +197,25 @@ void Simulation::set_up_grid(const Compliance& compliance) {
         "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
 }
 
+void Simulation::set_normal_load(double P) {
+  Eigen::VectorXd force;
+  hertz_element_loads(scene_, grid_, P, load_area_, force);
+  problem_->set_normal_forces(force);
+  load_ = P;
+  max_moment_ = problem_->max_moment;
+  gross_slip_centre_ = problem_->gross_slip_centre;
+}
+
 // The step solver on the 2D grid's problem, and the histories a total formulation cannot follow.
 void Simulation::set_up_grid_solver(const Compliance& compliance) {
+  SolverConfig config = scene_.solver;
+  // The coarse grids of the nested start keep the friction bounds they were built with.
+  if (scene_.history.varying_load) config.nested_start = false;
   switch (method_) {
     case Method::automatic:
     case Method::axisym:  // resolved by the constructor
     case Method::cone:
-      solver_ = make_cone_solver(*problem_, scene_.solver, &compliance);
+      solver_ = make_cone_solver(*problem_, config, &compliance);
       break;
     case Method::paper_lp:
       solver_ = make_paper_lp_solver(*problem_, scene_.solver);
@@ -190,18 +240,39 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
                          "follows unloading and cycles");
 }
 
+bool Simulation::beyond_limit_surface(std::size_t step, const StepTarget& t, std::string& message) const {
+  if (!problem_ || t.control != Control::moment || t.x_drive != Drive::force || t.y_drive != Drive::force)
+    return false;                              // a displacement-controlled channel lets the contact slide on
+  if (t.x == 0.0 && t.y == 0.0) return false;  // the largest moment, checked before
+  const double lambda = limit_load_factor(*problem_, t.x, t.y, t.value);
+  if (lambda > 1.0) return false;
+  std::ostringstream m;
+  m << std::setprecision(6) << "gross slip at step " << step << ": the target (Fx, Fy, M) = (" << t.x
+    << " N, " << t.y << " N, " << t.value
+    << " N*m) is beyond the loads the contact can carry; the limit in that "
+    << "direction is (" << lambda * t.x << " N, " << lambda * t.y << " N, " << lambda * t.value << " N*m), "
+    << lambda << " times the target; the load reached is (" << state_.Fx << " N, " << state_.Fy << " N, "
+    << state_.M << " N*m)";
+  message = m.str();
+  return true;
+}
+
 RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
                           const std::function<bool()>& interrupted, std::string& message) {
   using clock = std::chrono::steady_clock;
   const Control control = scene_.history.control;
   state_ = ContactState::unloaded(grid_.size());
-  double value = 0.0, dissipation = 0.0;
+  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
+  double dissipation = 0.0;
+  StepTarget reached = step_target(scene_.history, Target{});
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     if (interrupted && interrupted()) {
       message = "interrupted before step " + std::to_string(i);
       return RunStatus::interrupted;
     }
     const Target& tg = targets_[i];
+    // The step is solved with the friction bounds of its end load.
+    if (scene_.history.varying_load && tg.side[side_normal] != load_) set_normal_load(tg.side[side_normal]);
     if (control == Control::moment && std::abs(tg.value) >= max_moment_) {
       std::ostringstream m;
       m << std::setprecision(6) << "gross slip at step " << i << ": the target moment " << tg.value
@@ -211,10 +282,14 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       message = m.str();
       return RunStatus::gross_slip;
     }
+    const StepTarget target = step_target(scene_.history, tg);
+    if (beyond_limit_surface(i, target, message)) return RunStatus::gross_slip;
     const auto t0 = clock::now();
     ContactState next;
     StepOutcome out;
-    solve_split(*solver_, state_, value, tg.value, control, 0, scene_.solver.max_bisections, next, out);
+    out.slip = Eigen::VectorXd::Zero(2 * grid_.size());
+    out.work = Eigen::VectorXd::Zero(grid_.size());
+    solve_split(*solver_, state_, reached, target, 0, scene_.solver.max_bisections, next, out);
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (!out.converged) {
       std::ostringstream m;
@@ -225,7 +300,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
       return RunStatus::solver_failed;
     }
     state_ = std::move(next);
-    value = tg.value;
+    reached = target;
     dissipation += out.dissipation;
     StepData d;
     d.index = i;
@@ -238,6 +313,9 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
     d.residual = out.residual;
     d.dissipation = dissipation;
     d.wall_time = wall;
+    d.slip = &out.slip;
+    d.work = &out.work;
+    if (scene_.history.varying_load) d.contact_area = &load_area_;
     if (on_step) on_step(d);
   }
   return RunStatus::done;
@@ -269,8 +347,13 @@ DrivenStep Simulation::step(const Target& target) {
   const auto t0 = clock::now();
   ContactState next;
   StepOutcome o;
-  solve_split(*solver_, state_, driven_value_, target.value, control, 0, scene_.solver.max_bisections, next,
-              o);
+  // The other channels' split halves run from their end values (a caller's step is one target).
+  Target from = target;
+  from.value = driven_value_;
+  if (scene_.history.varying_load && target.side[side_normal] != load_)
+    set_normal_load(target.side[side_normal]);
+  solve_split(*solver_, state_, step_target(scene_.history, from), step_target(scene_.history, target), 0,
+              scene_.solver.max_bisections, next, o);
   if (!o.converged) {
     out.status = RunStatus::solver_failed;
     out.message = "solver failed at step " + std::to_string(driven_steps_) + ", after splitting it " +

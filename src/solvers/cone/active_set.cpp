@@ -17,6 +17,14 @@ void ConeSolver::classify(const Iterate& x, bool elastic_predictor) {
     const Eigen::Vector2d Fk(F[2 * k], F[2 * k + 1]);
     const Eigen::Vector2d z = Fk + p_.rho * Eigen::Vector2d(s[2 * k], s[2 * k + 1]);
     const double zn = std::hypot(z.x(), z.y());  // no overflow at 1e200
+    if (p_.g[k] == 0.0) {
+      // Outside the current contact: no unknown, the force goes to 0 (an element that leaves the
+      // contact gives its traction up).
+      a.is_slip[k] = 1;
+      a.lambda[k] = 0.0;
+      a.d0.segment<2>(2 * k) = -Fk;
+      continue;
+    }
     if (zn <= p_.g[k] || elastic_predictor) {
       a.is_slip[k] = 0;
       a.col_el.push_back(k), a.col_v.emplace_back(1.0, 0.0);
@@ -46,17 +54,20 @@ void ConeSolver::assemble(const Step& step, const Iterate& x) {
     const Eigen::Vector2d v = a.col_v[i];
     if (a.is_slip[k]) sys_.Cdiag[i] = a.lambda[k] / p_.g[k];
     const Eigen::Vector3d Wv(v.x(), v.y(), (xh_[k] * v.y() - yh_[k] * v.x()) / L_);
-    sys_.Gt.row(i) = Wv.head(nw).transpose();
+    for (int j = 0; j < nw; ++j) sys_.Gt(i, j) = Wv[step.free[j]];
     sys_.r1[i] = v.x() * (s[2 * k] - Ad0[2 * k]) + v.y() * (s[2 * k + 1] - Ad0[2 * k + 1]);
   }
   const Eigen::Vector3d r2full = step.target_res - resultant(x.F + a.d0);
-  sys_.r2 = r2full.head(nw);
+  sys_.r2.resize(nw);
+  for (int j = 0; j < nw; ++j) sys_.r2[j] = r2full[step.free[j]];
 }
 
 // Stick forces move by y, slip forces turn along their circle by ψ/g.
 Eigen::VectorXd ConeSolver::full_step(const Eigen::VectorXd& F, const Eigen::VectorXd& y) const {
   const ActiveSet& a = set_;
   Eigen::VectorXd F_full = F;
+  for (int k = 0; k < n_; ++k)
+    if (p_.g[k] == 0.0) F_full.segment<2>(2 * k).setZero();
   for (int j = 0; j < a.size(); ++j) {
     const int k = a.col_el[j];
     if (!a.is_slip[k]) {
