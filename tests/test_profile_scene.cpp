@@ -63,7 +63,7 @@ TEST_F(Config, ProfileErrors) {
   expect_error(replaced(kProfileScene, "friction: 0.1\n", ""), "scene.yaml:1:1", "friction", "missing key");
   // The load of a profile contact is constant: a P channel is refused.
   expect_error(replaced(kProfileScene, "{to: 0.05, steps: 2}", "{to: {M: 0.05, P: 3000.0}, steps: 2}"),
-               "scene.yaml:15:28", "history.segments[0].ramp.to.P", "constant contact.profile.P");
+               "scene.yaml:15:31", "history.segments[0].ramp.to.P", "constant contact.profile.P");
 }
 
 TEST(Profile, BodyHeights) {
