@@ -45,6 +45,7 @@ struct BenchCommand {
   std::string out;
   int step_max = 1000000;
   bool no_cycle = false;
+  bool normal = false;
   bool accuracy = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
@@ -86,6 +87,9 @@ void add_bench(CLI::App& app, BenchCommand& c) {
   c.app->add_option("--step-max", c.step_max, "largest grid (elements) of the per-step rows")
       ->capture_default_str();
   c.app->add_flag("--no-cycle", c.no_cycle, "leave out the 100-step cycle on the 256-across grid");
+  c.app->add_flag(
+      "--normal", c.normal,
+      "only the normal solve of a Hertz sphere, 10^3 to 10^6 elements in contact (up to --step-max)");
   c.app->add_flag("--accuracy", c.accuracy,
                   "only the time to accuracy on CONTACT's torsion scene (whole runs of the program)");
   c.app->add_option("--accuracy-grids", c.accuracy_grids, "its grids, elements across 2a")
@@ -161,6 +165,11 @@ int bench_command(const BenchCommand& c) {
       }
     torslip::bench::accuracy_section(c.accuracy_grids, c.accuracy_csv, report);
     return 0;
+  }
+  if (c.normal) {
+    std::vector<int> sizes = {1000, 10000, 100000, 1000000};
+    std::erase_if(sizes, [&](int n) { return n > c.step_max; });
+    return torslip::run_normal_bench(sizes, report);
   }
   torslip::BenchOptions bo;
   std::erase_if(bo.step_sizes, [&](int n) { return n > c.step_max; });

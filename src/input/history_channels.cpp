@@ -35,7 +35,8 @@ void check_normal_load(const Reader& r, const Node& n, const std::string& key, c
   if (!names.hertz_load)
     r.fail(n, key,
            "P, the normal load, is a channel only of contact.hertz, whose pressure follows from the load; "
-           "the regions of this contact prescribe their pressures, which a normal load cannot change");
+           "regions prescribe their pressures, which a normal load cannot change, and a profile contact "
+           "is pressed by the constant contact.profile.P");
   if (role == ChannelRole::value && !(P > 0.0))
     r.fail(n, key, "the normal load must be positive (a contact without load has no friction to carry)");
 }

@@ -20,6 +20,7 @@
 #include "history_channels.hpp"
 #include "history_file.hpp"
 #include "polygon_checks.hpp"
+#include "profile_reader.hpp"
 #include "torslip/input/solver_choice.hpp"
 #include "yaml_reader.hpp"
 
@@ -150,8 +151,11 @@ RegionConfig read_region(const Reader& r, const Node& n, const std::string& path
 }
 
 void read_contact(const Reader& r, const Node& n, SceneConfig& scene) {
-  const Map m(r, n, "contact", {"hertz", "regions"});
-  if (exactly_one(r, m, {"hertz", "regions"}) == 0) {
+  const Map m(r, n, "contact", {"hertz", "regions", "profile"});
+  const std::size_t form = exactly_one(r, m, {"hertz", "regions", "profile"});
+  if (form == 2) {
+    scene.contact.profile = read_profile(r, m.require("profile"), m.path("profile"));
+  } else if (form == 0) {
     const Node hn = m.require("hertz");
     const Map h(r, hn, m.path("hertz"), {"R1", "R2", "P"});
     HertzConfig hz;
@@ -382,12 +386,13 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
     const Node list = *m.get("fields");
     const std::string key = m.path("fields");
     output.fields_mark = r.mark(list);
-    const std::vector<std::string> names = {"traction", "state", "slip", "slip_accumulated",
-                                            "dissipation_density"};
+    const std::vector<std::string> names = {
+        "traction", "state", "slip", "slip_accumulated", "dissipation_density", "pressure"};
     if (!list.IsSequence())
       r.fail(list, key, "expected a list of " + join(names) + ", got " + describe(list));
-    bool* flags[] = {&output.traction, &output.state, &output.slip, &output.slip_accumulated,
-                     &output.dissipation_density};
+    bool* flags[] = {
+        &output.traction, &output.state, &output.slip, &output.slip_accumulated, &output.dissipation_density,
+        &output.pressure};
     for (std::size_t i = 0; i < list.size(); ++i)
       *flags[r.word(list[i], item(key, i), "field", names)] = true;
   }
@@ -415,9 +420,8 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   read_bodies(r, m.require("bodies"), scene);
   if (m.has("friction")) scene.friction = m.positive("friction");
   read_contact(r, m.require("contact"), scene);
-  if (scene.contact.hertz && !scene.friction) {
-    r.fail(root, "friction",
-           "missing key 'friction' (the Hertz contact takes its Coulomb coefficient from it)");
+  if ((scene.contact.hertz || scene.contact.profile) && !scene.friction) {
+    r.fail(root, "friction", "missing key 'friction' (the contact takes its Coulomb coefficient from it)");
   }
   for (std::size_t i = 0; i < scene.contact.regions.size(); ++i) {
     if (!scene.contact.regions[i].friction && !scene.friction) {

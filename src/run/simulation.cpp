@@ -15,6 +15,7 @@
 #include "torslip/geometry/grid.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/input/solver_choice.hpp"
+#include "torslip/normal/profile_contact.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/run/scene_checks.hpp"
 #include "torslip/solvers/axisym.hpp"
@@ -164,12 +165,17 @@ void Simulation::set_up_rings(const Compliance& compliance) {
 
 // The 2D grid, its influence operator and the contact problem on them.
 void Simulation::set_up_grid(const Compliance& compliance) {
-  // A normal load that changes: the grid covers the largest contact of the whole history.
-  SceneConfig largest = scene_;
-  if (scene_.history.varying_load)
-    for (const Target& t : targets_)
-      largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
-  grid_ = build_grid(largest);
+  if (scene_.contact.profile) {  // the contact and its pressure from the normal solve (constant P)
+    profile_ = std::make_unique<ProfileContact>(profile_contact(scene_));
+    grid_ = profile_->grid;
+  } else {
+    // A normal load that changes: the grid covers the largest contact of the whole history.
+    SceneConfig largest = scene_;
+    if (scene_.history.varying_load)
+      for (const Target& t : targets_)
+        largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
+    grid_ = build_grid(largest);
+  }
   const OperatorKind kind = operator_kind(scene_.solver, grid_.size());
   if (kind == OperatorKind::dense) check_dense_memory(scene_, grid_.size());
   try {
