@@ -9,7 +9,9 @@ void hertz_element_loads(const SceneConfig& scene, const ContactGrid& grid, doub
                          Eigen::VectorXd& force) {
   SceneConfig at = scene;
   at.contact.hertz->P = P;
-  const geometry::RegionGeometry geo(contact_regions(at).front(), 0);
+  // RegionGeometry refers to its region: the regions must outlive it.
+  const std::vector<RegionConfig> regions = contact_regions(at);
+  const geometry::RegionGeometry geo(regions.front(), 0);
   const int n = grid.size();
   area.resize(n);
   force.resize(n);
