@@ -174,3 +174,42 @@ TEST(RingFields, ExplicitAxisymWritesTractionAndStatePerRing) {
   std::printf("[ring fields] 40 rings, 11 steps: Σ τ m = M at every step; final stick fraction %.4f\n",
               stick[10]);
 }
+
+// Where the normal load changes, /fields/pressure is a field of every step (steps × elements):
+// each element's force over its area at that step's load. The cells' integrals of the Hertz
+// pressure are exact, so Σ p_k A_k is the load to rounding; the central element's mean pressure is
+// p0 (1 − h²/(12 a²) + …) with p0 = 3P/(2πa²), a ∝ P^(1/3).
+TEST(PressureField, EveryStepWhereTheLoadChanges) {
+  const fs::path d = temp_dir("pressure");
+  const std::string scene =
+      "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
+      "contact:\n  hertz: {R1: 0.025, R2: 0.025, P: 9600.0}\ngrid: {n: 31}\n"
+      "history:\n  control: {x: force}\n  segments:\n    - ramp: {to: {P: 19200.0, Fx: 300.0}, steps: 4}\n"
+      "    - ramp: {to: {P: 4800.0}, steps: 3}\noutput: {fields: [pressure]}\n";
+  ASSERT_EQ(run(d, "pressure", scene), 0);
+  const H5File f((d / "pressure.h5").string());
+  const std::vector<double> area = torslip::testing::doubles(f, "/grid/area"),
+                            x = torslip::testing::doubles(f, "/grid/x"),
+                            y = torslip::testing::doubles(f, "/grid/y");
+  const std::size_t n = area.size();
+  ASSERT_EQ(torslip::testing::shape(f, "/fields/pressure"), (std::vector<hsize_t>{7, n}));
+  const std::vector<double> p = torslip::testing::doubles(f, "/fields/pressure");
+  const std::vector<double> P = torslip::testing::doubles(f, "/series/P");
+  const std::vector<double> a = torslip::testing::doubles(f, "/series/contact_radius");
+  std::size_t centre = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::hypot(x[k], y[k]) < std::hypot(x[centre], y[centre])) centre = k;
+  const double h = std::sqrt(area[centre]), pi = std::acos(-1.0);
+  for (std::size_t s = 0; s < 7; ++s) {
+    double load = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_GE(p[s * n + k], 0.0);
+      load += p[s * n + k] * area[k];
+    }
+    const double ratio = h / a[s];
+    EXPECT_NEAR(load / P[s], 1.0, 1e-12) << "step " << s;
+    const double p0 = 3.0 * P[s] / (2.0 * pi * a[s] * a[s]);
+    EXPECT_NEAR(p[s * n + centre] / p0, 1.0, ratio * ratio / 6.0) << "step " << s;
+  }
+  EXPECT_LT(p[6 * n + centre], p[3 * n + centre]) << "the load fell from step 3 to 6";
+}

@@ -285,7 +285,12 @@ class StepRecorder {
   // the frictional work per unit area (the element's square, as for the traction).
   SlipFields slip_fields(const StepData& d) {
     const OutputConfig& o = scene_.output;
-    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return {};
+    const Eigen::VectorXd* pressure = o.pressure ? d.pressure : nullptr;
+    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) {
+      SlipFields only_pressure;
+      only_pressure.pressure = pressure;
+      return only_pressure;
+    }
     const int n = grid_.size();
     if (slip_sum_.size() != n) slip_sum_ = work_density_ = Eigen::VectorXd::Zero(n);
     for (int k = 0; k < n; ++k) {
@@ -293,7 +298,7 @@ class StepRecorder {
       work_density_[k] += (*d.work)[k] / traction_area_[k];
     }
     return {o.slip ? d.slip : nullptr, o.slip_accumulated ? &slip_sum_ : nullptr,
-            o.dissipation_density ? &work_density_ : nullptr};
+            o.dissipation_density ? &work_density_ : nullptr, pressure};
   }
 
   // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
@@ -398,14 +403,16 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
   const OutputConfig& o = scene.output;
-  const FieldsRequest fields{o.traction,           o.state, o.compression, o.slip, o.slip_accumulated,
-                             o.dissipation_density};
+  // Where the load changes, the pressure is a field of every step; else one array for the run.
+  const bool pressure_per_step = o.pressure && scene.history.varying_load;
+  const FieldsRequest fields{
+      o.traction,       o.state, o.compression, o.slip, o.slip_accumulated, o.dissipation_density,
+      pressure_per_step};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
         write_number_attributes(*rec, sim);
-        // The load is constant: the pressure is one field for the whole run.
-        if (scene.output.pressure)
+        if (scene.output.pressure && !pressure_per_step)
           rec->write_dataset("fields", "pressure", {grid.pressure.data(), grid.pressure.data() + grid.size()},
                              "Pa");
         int record = 0;

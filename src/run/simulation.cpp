@@ -201,6 +201,7 @@ void Simulation::set_normal_load(double P) {
   Eigen::VectorXd force;
   hertz_element_loads(scene_, grid_, P, load_area_, force);
   problem_->set_normal_forces(force);
+  pressure_ = force.cwiseQuotient(grid_.area);
   load_ = P;
   max_moment_ = problem_->max_moment;
   gross_slip_centre_ = problem_->gross_slip_centre;
@@ -315,7 +316,10 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
     d.wall_time = wall;
     d.slip = &out.slip;
     d.work = &out.work;
-    if (scene_.history.varying_load) d.contact_area = &load_area_;
+    if (scene_.history.varying_load) {
+      d.contact_area = &load_area_;
+      d.pressure = &pressure_;
+    }
     if (on_step) on_step(d);
   }
   return RunStatus::done;
@@ -374,6 +378,10 @@ DrivenStep Simulation::step(const Target& target) {
   d.residual = o.residual;
   d.dissipation = driven_dissipation_;
   d.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
+  if (scene_.history.varying_load) {
+    d.contact_area = &load_area_;
+    d.pressure = &pressure_;
+  }
   return out;
 }
 

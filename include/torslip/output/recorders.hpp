@@ -25,17 +25,22 @@ struct FieldsRequest {
   bool slip = false;                 // /fields/slip: steps × elements × 2, m
   bool slip_accumulated = false;     // /fields/slip_accumulated: steps × elements, m
   bool dissipation_density = false;  // /fields/dissipation_density: steps × elements, J/m²
-  bool any() const { return traction || state || slip || slip_accumulated || dissipation_density; }
+  bool pressure = false;             // /fields/pressure: steps × elements, Pa (the load changes)
+  bool any() const {
+    return traction || state || slip || slip_accumulated || dissipation_density || pressure;
+  }
 };
 
 // HDF5: /series/<column> (extendible 1-D), /grid/{x,y,area,pressure,friction,region},
 // /fields/* (deflate-compressed where FieldsRequest::compression asks), text and number
 // attributes on "/". Each append extends the datasets and flushes the file.
-// The slip fields of one step, each null where not requested.
+// The slip fields of one step, and its pressure where the load changes; each null where not
+// requested.
 struct SlipFields {
   const Eigen::VectorXd* slip = nullptr;                 // 2N, m, interleaved (x, y)
   const Eigen::VectorXd* slip_accumulated = nullptr;     // N, m
   const Eigen::VectorXd* dissipation_density = nullptr;  // N, J/m²
+  const Eigen::VectorXd* pressure = nullptr;             // N, Pa
 };
 
 class Hdf5Recorder {

@@ -58,6 +58,9 @@ struct StepData {
   // N: each element's area inside the contact at the step's normal load (m²), where the load
   // changes during the history; null: the grid's areas.
   const Eigen::VectorXd* contact_area = nullptr;
+  // N: each element's pressure at the step's normal load (its normal force over its area, Pa),
+  // where the load changes during the history; null: the grid's pressure throughout.
+  const Eigen::VectorXd* pressure = nullptr;
 };
 
 // One step driven by the caller (Simulation::step): how it ended and, when done, its data.
@@ -143,6 +146,7 @@ class Simulation {
   void set_normal_load(double P);
   double load_ = 0.0;          // the normal load of the current friction bounds, N
   Eigen::VectorXd load_area_;  // each element's area inside the contact at that load, m²
+  Eigen::VectorXd pressure_;   // each element's normal force at that load over its area, Pa
   // Under force control of x, y and torsion: whether the step's (Fx, Fy, M) is beyond the limit
   // surface (the message then says so, with the limit in that direction).
   bool beyond_limit_surface(std::size_t step, const StepTarget& target, std::string& message) const;
