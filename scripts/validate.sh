@@ -17,10 +17,10 @@ out=docs/validation
 mkdir -p "$out"
 mode=${1:-}
 if [ "$mode" = "--quick" ]; then
-  lubkin_grids=8,12,16; loop_grids=8,12; uniform_grids=8,12,16; rings=25,50
+  lubkin_grids=8,12,16; loop_grids=8,12; uniform_grids=8,12,16; rings=25,50; cattaneo_grids=12,24
 else
   lubkin_grids=8,12,16,24,32,48,64,96; loop_grids=8,12,16,24,32,48; uniform_grids=8,12,16,24,32,48,64
-  rings=25,50,100,200,400
+  rings=25,50,100,200,400; cattaneo_grids=12,16,24,32,48,64,96
 fi
 # The axisymmetric ring path on the same three scenes: the grid values are rings across the radius.
 "$torslip" study configs/lubkin_axisym.yaml --solvers axisym --grids "$rings" --richardson --repeat 3 \
@@ -36,6 +36,9 @@ if [ "$mode" != "--axisym" ]; then
   -o "$out/deresiewicz_loop_study.csv" --plot-dir "$out"
 "$torslip" study configs/validation/uniform_circle.yaml --grids "$uniform_grids" --richardson --repeat 3 \
   -o "$out/uniform_circle_study.csv" --plot-dir "$out"
+# The tangential channel: Cattaneo and Mindlin's ramp with Masing's reversal.
+"$torslip" study configs/validation/cattaneo_mindlin.yaml --grids "$cattaneo_grids" --repeat 3 \
+  -o "$out/cattaneo_mindlin_study.csv" --plot-dir "$out"
 # The seed paper's examples with its two methods and the cone solver on the same grid.
 runs=$(mktemp -d)
 for m in lp nlp cone; do

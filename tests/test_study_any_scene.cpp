@@ -252,3 +252,25 @@ TEST(StudyAnyScene, RunStudyChecksItsOptions) {
   EXPECT_THROW(torslip::parse_study_repeat("-1"), torslip::StudyOptionError);
   EXPECT_EQ(torslip::parse_study_repeat("3"), 3);
 }
+
+// A history driven by Fx alone is studied through dx against Cattaneo and Mindlin's closed form
+// (exact for ν = 0), Masing's rule on the reversal: the final error falls at about second order
+// and every error is that of the grid, below 3 % at 12 across.
+TEST(StudyAnyScene, CattaneoMindlinRampAgainstTheClosedForm) {
+  const fs::path d = temp_dir("cattaneo");
+  const fs::path csv = d / "cattaneo.csv";
+  const Result r = run("study " + source("configs/validation/cattaneo_mindlin.yaml") +
+                       " --grids 12,24,48 -o " + csv.string() + " --no-plot");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("closed form of Cattaneo and Mindlin"), std::string::npos) << r.output;
+  const auto rows = read_table(csv);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("quantity"), "dx");
+    EXPECT_EQ(row.at("reference"), "closed form");
+    EXPECT_LT(number(row, "error_max"), 0.03);
+  }
+  expect_shrinking(rows, "error_final");
+  expect_shrinking(rows, "error_max");
+  EXPECT_GT(std::log(number(rows[0], "error_final") / number(rows[2], "error_final")) / std::log(4.0), 1.5);
+}

@@ -1,6 +1,8 @@
 // The study of any scene: the response to the control (the twist under moment control, the moment
-// under twist control) on each grid and solver, against the closed form under twist control where
-// the contact has one, else against the Richardson limit of the solver's own three finest grids.
+// under twist control; for a history driven by the x channel alone, dx under force control and Fx
+// under displacement control) on each grid and solver, against the closed form where the contact
+// has one (under twist control, or Cattaneo and Mindlin's), else against the Richardson limit of
+// the solver's own three finest grids.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -32,8 +34,24 @@ struct Quantity {
   std::string name, unit;
 };
 
+// A history that moves the x channel and not the moment is studied through x.
+bool x_driven(const SceneConfig& scene) {
+  if (!scene.history.tangential || scene.history.control != Control::moment) return false;
+  for (const Target& t : expand_history(scene.history))
+    if (t.value != 0.0) return false;
+  return true;
+}
+
 Quantity quantity_of(const SceneConfig& scene) {
+  if (x_driven(scene)) return scene.history.x == Drive::force ? Quantity{"dx", "m"} : Quantity{"Fx", "N"};
   return scene.history.control == Control::moment ? Quantity{"twist", "rad"} : Quantity{"moment", "N*m"};
+}
+
+// The quantity's series of a finished run, and the series of the channel that drives it.
+std::pair<const std::vector<double>*, const std::vector<double>*> measured(const SceneConfig& scene,
+                                                                           const RunSeries& s) {
+  if (x_driven(scene)) return {scene.history.x == Drive::force ? &s.dx : &s.Fx, &s.x_target};
+  return {scene.history.control == Control::moment ? &s.twist : &s.moment, &s.M};
 }
 
 // One solver's rows, one per grid, appended to `rows`.
@@ -54,8 +72,9 @@ void run_solver(const SceneConfig& base, const StudyOptions& opt, const std::str
       rows.push_back(row);
       continue;
     }
-    row.series = base.history.control == Control::moment ? s.twist : s.moment;
-    if (const auto cycle = last_cycle(s.M))
+    const auto [quantity, driver] = measured(base, s);
+    row.series = *quantity;
+    if (const auto cycle = last_cycle(*driver))
       row.dissipation = s.dissipation[std::get<1>(*cycle)] - s.dissipation[std::get<0>(*cycle)];
     log << "  " << std::left << std::setw(9) << solver_name << std::right << " n = " << std::setw(3) << n
         << std::setw(7) << row.run.elements << (row.rings ? " rings     " : " elements  ")
@@ -158,20 +177,26 @@ bool write_table(const std::string& csv_path, const std::vector<AnyRow>& rows,
 
 int any_scene_study(const SceneConfig& base, const StudyOptions& opt, std::ostream& log, std::ostream& err) {
   const Quantity q = quantity_of(base);
-  const std::optional<SceneReference> closed = twist_control_reference(base);
+  const std::optional<SceneReference> twist_closed = twist_control_reference(base);
+  const std::optional<SeriesReference> tangential = tangential_closed_form(base);
+  const bool closed = twist_closed || tangential;
   log << "torslip study: " << (base.title.empty() ? base.path : base.title) << "\n  reference: ";
-  if (closed)
-    log << "closed form under twist control, " << closed->name
+  if (twist_closed)
+    log << "closed form under twist control, " << twist_closed->name
         << ", the moment by Masing's rule on the twist "
-        << "history (a = " << closed->a << " m, M_max = " << closed->max_moment << " N*m)\n";
+        << "history (a = " << twist_closed->a << " m, M_max = " << twist_closed->max_moment << " N*m)\n";
+  else if (tangential)
+    log << "closed form of Cattaneo and Mindlin, " << q.name << " by Masing's rule on the x history\n";
   else
     log << "no closed form: the Richardson limit of each solver's three finest grids, the final " << q.name
         << "'s order for every step\n";
   std::vector<SeriesReference> refs;
-  if (closed) {
+  if (twist_closed) {
     std::vector<double> twists;
     for (const Target& t : expand_history(base.history)) twists.push_back(t.value);
-    refs.push_back(closed_form_moments(base, *closed, twists));
+    refs.push_back(closed_form_moments(base, *twist_closed, twists));
+  } else if (tangential) {
+    refs.push_back(*tangential);
   }
   std::vector<AnyRow> rows;
   for (const std::string& solver_name : opt.solvers) {

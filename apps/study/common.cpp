@@ -56,6 +56,9 @@ RunStatus run_row(const SceneConfig& scene, int repeat, RowRun& row, RunSeries& 
           s.M.push_back(d.target.value);
           s.twist.push_back(d.state->motion.twist);
           s.moment.push_back(d.state->M);
+          s.x_target.push_back(d.target.side[side_x]);
+          s.dx.push_back(d.state->motion.dx);
+          s.Fx.push_back(d.state->Fx);
           double a = 0.0;
           for (int k = 0; k < sim.grid().size(); ++k)
             if (!d.state->slip[k]) a += sim.grid().area[k];

@@ -18,6 +18,7 @@ namespace torslip::study {
 // history controls), the twist, the moment, the stick area and the cumulative dissipation.
 struct RunSeries {
   std::vector<double> M, twist, moment, stick_area, dissipation;
+  std::vector<double> x_target, dx, Fx;  // the x channel's target, displacement (m) and force (N)
 };
 
 // A row's size and cost: elements (or rings), element size h (m), Newton iterations of the last

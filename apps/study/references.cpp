@@ -5,9 +5,12 @@
 #include <cmath>
 #include <functional>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "common.hpp"
+#include "torslip/geometry/hertz.hpp"
+#include "torslip/history/history.hpp"
 #include "torslip/reference/closed_forms.hpp"
 
 namespace torslip {
@@ -57,10 +60,61 @@ std::function<double(double)> virgin_moment(const SceneConfig& scene, const Scen
   };
 }
 
+// Cattaneo and Mindlin's virgin curve of the scene's Hertz contact: Q -> dx (force control) or its
+// inverse dx -> Q (displacement control, by bisection on Q in (−fP, fP)).
+std::function<double(double)> cattaneo_virgin(const SceneConfig& scene, bool force_control) {
+  const HertzConfig& hz = *scene.contact.hertz;
+  const double a = hertz_spheres(scene.body1, scene.body2, hz.R1, hz.R2, hz.P).a;
+  const double G2 = scene.body2.rigid ? std::numeric_limits<double>::infinity() : scene.body2.shear_modulus();
+  const double S = reference::tangential_compliance(scene.body1.shear_modulus(), scene.body1.nu, G2,
+                                                    scene.body2.rigid ? 0.0 : scene.body2.nu);
+  const double f = *scene.friction, P = hz.P;
+  const auto delta = [=](double Q) { return reference::cattaneo_displacement(Q, f, P, a, S); };
+  if (force_control) return delta;
+  return [=](double dx) {
+    double lo = 0.0, hi = f * P;
+    for (int it = 0; it < 200 && lo < hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid == lo || mid == hi) break;
+      (delta(mid) < std::abs(dx) ? lo : hi) = mid;
+    }
+    return std::copysign(0.5 * (lo + hi), dx);
+  };
+}
+
 }  // namespace
 
+std::optional<SeriesReference> tangential_closed_form(const SceneConfig& scene) {
+  const HistoryConfig& h = scene.history;
+  if (!scene.contact.hertz || !scene.friction || !h.tangential || h.varying_load ||
+      h.control != Control::moment || h.y != Drive::force)
+    return std::nullopt;
+  std::array<double, n_sides> start{};
+  start[side_normal] = scene.contact.hertz->P;
+  std::vector<double> x;
+  for (const Target& t : expand_history(h, start)) {
+    if (t.value != 0.0 || t.side[side_y] != 0.0) return std::nullopt;
+    x.push_back(t.side[side_x]);
+  }
+  const bool force_control = h.x == Drive::force;
+  const std::function<double(double)> virgin = cattaneo_virgin(scene, force_control);
+  SeriesReference out;
+  out.kind = "closed form";
+  reference::MasingMemory memory(virgin);
+  for (double v : x) out.series.push_back(memory.twist(v));  // the Masing rule of any virgin curve
+  if (const auto cycle = last_cycle(x)) {
+    // The loop's area is the same whichever of force and displacement drives it.
+    const std::function<double(double)> delta = cattaneo_virgin(scene, true);
+    const double Q_star = force_control ? std::get<2>(*cycle) : virgin(std::get<2>(*cycle));
+    out.dissipation = reference::cycle_dissipation(delta, Q_star);
+  }
+  return out;
+}
+
 std::optional<SceneReference> twist_control_reference(const SceneConfig& scene) {
-  if (scene.history.control != Control::twist) return std::nullopt;
+  // Torsion alone, at a constant load: other channels change the answer.
+  if (scene.history.control != Control::twist || scene.history.tangential || scene.history.varying_load)
+    return std::nullopt;
   SceneConfig moment_control = scene;
   moment_control.history.control = Control::moment;
   return scene_reference(moment_control);

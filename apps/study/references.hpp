@@ -20,6 +20,13 @@ struct SeriesReference {
   std::optional<double> dissipation, dissipation_order;  // over the last full cycle, J
 };
 
+// The closed form of a tangential history on a Hertz contact (Cattaneo and Mindlin; Masing's rule
+// with memory for unloading and cycles): the x channel alone drives it (the moment and Fy stay 0,
+// P constant). Under x force control the displacement dx at each step, under displacement control
+// the force Fx; the dissipation over the last full cycle of the driving channel. None for any
+// other scene.
+std::optional<SeriesReference> tangential_closed_form(const SceneConfig& scene);
+
 // The closed form of a twist-controlled scene whose contact has one under moment control (a Hertz
 // contact, or one circle with Hertz or uniform pressure); none otherwise.
 std::optional<SceneReference> twist_control_reference(const SceneConfig& scene);

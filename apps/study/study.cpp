@@ -7,11 +7,14 @@
 namespace torslip {
 
 int run_study(const SceneConfig& base, const StudyOptions& opt, std::ostream& log, std::ostream& err) {
-  const bool closed_form = scene_reference(base).has_value();
+  // The closed-form table of the moment channel: torsion alone, at a constant load.
+  const bool closed_form =
+      !base.history.tangential && !base.history.varying_load && scene_reference(base).has_value();
   try {
     check_study_options(opt);
     study::check_solvers_fit(base, opt);
-    if (!closed_form && !study::twist_control_reference(base) && opt.grids.size() < 3)
+    if (!closed_form && !study::twist_control_reference(base) && !study::tangential_closed_form(base) &&
+        opt.grids.size() < 3)
       throw StudyOptionError(
           "option --grids: the scene has no closed-form solution, so its errors are measured "
           "against the Richardson limit of the three finest grids: give at least three grids");
