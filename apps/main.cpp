@@ -15,6 +15,7 @@
 
 #include "bench.hpp"
 #include "bench/accuracy.hpp"
+#include "bench/channels.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
@@ -49,6 +50,7 @@ struct BenchCommand {
   bool accuracy = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
+  bool channels = false;
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -96,6 +98,8 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->delimiter(',')
       ->capture_default_str();
   c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
+  c.app->add_flag("--channels", c.channels,
+                  "only the load steps with a tangential force beside the moment, at 300 elements across");
 }
 
 struct CyclesCommand {
@@ -164,6 +168,10 @@ int bench_command(const BenchCommand& c) {
         return torslip::exit_bad_input;
       }
     torslip::bench::accuracy_section(c.accuracy_grids, c.accuracy_csv, report);
+    return 0;
+  }
+  if (c.channels) {
+    torslip::bench::channels_section(300, report);
     return 0;
   }
   if (c.normal) {
