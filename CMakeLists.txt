@@ -108,6 +108,11 @@ if(TORSLIP_TESTS)
              COMMAND bash -c "set -e; d=$(mktemp -d); $<TARGET_FILE:torslip> run configs/deresiewicz.yaml -o $d/r.h5 --csv $d/r.csv --quiet; bash tests/plot_smoke.sh $d/r.h5; rm -rf $d"
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(plot_smoke PROPERTIES LABELS unit TIMEOUT 300)
+    # The tangential channels' plots: the fretting loop, the centre's path, the slip maps.
+    add_test(NAME plot_smoke_tangential
+             COMMAND bash -c "set -e; d=$(mktemp -d); $<TARGET_FILE:torslip> run configs/torsion_tangential_preload.yaml -o $d/r.h5 --csv $d/r.csv --quiet; bash tests/plot_smoke.sh --no-reference $d/r.h5 fretting_loop centre_path slip_maps; rm -rf $d"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(plot_smoke_tangential PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 endif()
 

@@ -17,7 +17,10 @@ For every run file the following PNGs are written beside it (or into --out), nam
   dissipation         dissipation per cycle against the moment amplitude      (+ closed form)
   stick_fraction      stick area fraction against step, every region          (+ (c/a)^2)
   fretting_loop       tangential force Fx against displacement dx (where Fx is applied)
-  slip_maps           accumulated slip and dissipation density after the last step (where recorded)
+  centre_path         centre of rotation (xc, yc) in the contact plane, step by step (tangential channels)
+  slip_maps           accumulated slip and dissipation density after the last step (where recorded);
+                      with --steps i, after step i; with --steps i,...,j, what accrued from step i to j
+                      (one cycle: its slip path, four times the slip amplitude of a back-and-forth slip)
 
 References (thin black dashed lines) are read from the file's /reference group, which torslip writes
 when the scene is a single circle with Hertz or uniform pressure (docs/OUTPUT.md): Hertz contact
@@ -47,7 +50,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from torslip_plots.maps import (plot_pressure, plot_slip_order, plot_stickslip, plot_traction,  # noqa: E402
                                 plot_traction_direction, plot_traction_radius)
-from torslip_plots.fretting import plot_fretting_loop, plot_slip_maps  # noqa: E402
+from torslip_plots.fretting import plot_centre_path, plot_fretting_loop, plot_slip_maps  # noqa: E402
 from torslip_plots.run import Run, note  # noqa: E402
 from torslip_plots.accuracy import plot_accuracy  # noqa: E402
 from torslip_plots.series import (plot_centre, plot_dissipation, plot_moment_twist,  # noqa: E402
@@ -82,7 +85,10 @@ def plot_run(path, steps, outdir):
     elif run.fields:
         note(f"{run.stem}: rings, no stick/slip or traction maps (traction_radius draws the rings' fields)")
     written += [plot_traction_radius(run, outdir), plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]
-    written += [plot_fretting_loop(run, outdir)] + ([] if run.rings else [plot_slip_maps(run, outdir)])
+    chosen = chosen_rows(run, steps) if steps else None
+    written += [plot_fretting_loop(run, outdir)]
+    if not run.rings:
+        written += [plot_centre_path(run, outdir), plot_slip_maps(run, outdir, chosen)]
     return [w for w in written if w]
 
 
