@@ -24,17 +24,20 @@ Method resolved_method(const SceneConfig& scene) {
         "must be between 2 and " + std::to_string(max_rings) + ", got " + std::to_string(s.rings));
   const bool fields = scene.output.any_field();
   const std::string contact = axisymmetric_contact_obstacle(scene);
-  const bool tangential = scene.history.tangential || scene.history.varying_load;
+  // Torsion with a normal load that changes stays axisymmetric (rings of the largest contact);
+  // the x and y channels need the 2D grid, and the seed paper's method a constant load.
+  const bool tangential = scene.history.tangential;
   const bool paper = s.method == Method::paper_lp || s.method == Method::paper_nlp;
-  if (tangential && (s.method == Method::axisym || paper))
+  if ((tangential && s.method == Method::axisym) || (paper && (tangential || scene.history.varying_load)))
     throw InputError(
         s.method_mark, "solver.method",
         std::string(method_words[static_cast<int>(s.method)]) +
             (paper ? " carries the twisting moment alone (the seed paper's method has no net "
                      "tangential force)"
                    : " solves torsion in rings, which have no net tangential force or translation") +
-            ", but the history drives the x or y channel (Fx, Fy, dx, dy) or changes the normal load P; use "
-            "method: cone (or auto), which solves every channel on the 2D grid");
+            ", but the history drives the x or y channel (Fx, Fy, dx, dy)" +
+            (paper ? std::string(" or changes the normal load P") : std::string()) +
+            "; use method: cone (or auto), which solves every channel on the 2D grid");
   if (s.method == Method::axisym) {
     if (!contact.empty())
       throw InputError(s.method_mark, "solver.method",
@@ -51,8 +54,8 @@ Method resolved_method(const SceneConfig& scene) {
   std::string why_not;  // why auto keeps the 2D grid
   if (m == Method::automatic) {
     why_not = !contact.empty() ? contact
-              : tangential ? std::string("its history drives the x or y channel or changes the normal load")
-              : fields     ? std::string("it asks for fields in output.fields")
+              : tangential     ? std::string("its history drives the x or y channel")
+              : fields         ? std::string("it asks for fields in output.fields")
               : s.operator_kind != OperatorKind::automatic ? std::string("it sets solver.operator")
                                                            : std::string();
     m = why_not.empty() ? Method::axisym : Method::cone;

@@ -13,6 +13,7 @@
 #include "torslip/common/memory.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/geometry/grid.hpp"
+#include "torslip/geometry/hertz.hpp"
 #include "torslip/history/history.hpp"
 #include "torslip/input/solver_choice.hpp"
 #include "torslip/normal/profile_contact.hpp"
@@ -131,9 +132,9 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   method_ = resolved_method(scene_);
   const Compliance compliance = pair_compliance(scene_.body1, scene_.body2);
   if (method_ == Method::axisym) {
+    targets_ = expand_history(scene_.history, initial_channels(scene_));
     set_up_rings(compliance);
     solver_ = make_axisym_solver(*ring_problem_, scene_.solver);
-    targets_ = expand_history(scene_.history, initial_channels(scene_));
   } else {
     targets_ = expand_history(scene_.history, initial_channels(scene_));
     set_up_grid(compliance);
@@ -147,14 +148,16 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
 
 // One circle in rings: no 2D grid, operator or ContactProblem (the scene's `grid` is not used).
 void Simulation::set_up_rings(const Compliance& compliance) {
+  // A normal load that changes: the rings cover the largest contact of the whole history.
   rings_ = std::make_unique<Rings>(
-      build_rings(scene_, scene_.solver.rings > 0 ? scene_.solver.rings : default_rings));
+      build_rings(largest_contact(), scene_.solver.rings > 0 ? scene_.solver.rings : default_rings));
   grid_ = ring_grid(*rings_);
   // Torsion depends on G alone: c = Σ 1/G_i = Σ (1 − ν_i)/G_i + Σ ν_i/G_i.
   ring_problem_ = std::make_unique<RingProblem>(*rings_, compliance.a + compliance.b);
   operator_name_ = "none (rings)";
   max_moment_ = ring_problem_->max_moment;
   gross_slip_centre_ = rings_->centre;
+  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
   if (!ring_problem_->C.allFinite() || !ring_problem_->bound.allFinite() || !std::isfinite(max_moment_) ||
       !std::isfinite(ring_problem_->rho_mean) || !(ring_problem_->rho_mean > 0.0))
     throw SolverError(
@@ -170,11 +173,7 @@ void Simulation::set_up_grid(const Compliance& compliance) {
     grid_ = profile_->grid;
   } else {
     // A normal load that changes: the grid covers the largest contact of the whole history.
-    SceneConfig largest = scene_;
-    if (scene_.history.varying_load)
-      for (const Target& t : targets_)
-        largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
-    grid_ = build_grid(largest);
+    grid_ = build_grid(largest_contact());
   }
   const OperatorKind kind = operator_kind(scene_.solver, grid_.size());
   if (kind == OperatorKind::dense) check_dense_memory(scene_, grid_.size());
@@ -197,14 +196,30 @@ void Simulation::set_up_grid(const Compliance& compliance) {
         "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
 }
 
+SceneConfig Simulation::largest_contact() const {
+  SceneConfig largest = scene_;
+  if (scene_.history.varying_load)
+    for (const Target& t : targets_)
+      largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
+  return largest;
+}
+
 void Simulation::set_normal_load(double P) {
   Eigen::VectorXd force;
-  hertz_element_loads(scene_, grid_, P, load_area_, force);
-  problem_->set_normal_forces(force);
+  if (ring_problem_) {  // the rings of the largest contact, loaded by the Hertz pressure at P
+    const HertzConfig& hz = *scene_.contact.hertz;
+    const HertzSolution hs = hertz_spheres(scene_.body1, scene_.body2, hz.R1, hz.R2, P);
+    hertz_ring_loads(*rings_, hs.a, hs.p0, force, load_area_);
+    ring_problem_->set_ring_forces(force);
+    max_moment_ = ring_problem_->max_moment;
+  } else {
+    hertz_element_loads(scene_, grid_, P, load_area_, force);
+    problem_->set_normal_forces(force);
+    max_moment_ = problem_->max_moment;
+    gross_slip_centre_ = problem_->gross_slip_centre;
+  }
   pressure_ = force.cwiseQuotient(grid_.area);
   load_ = P;
-  max_moment_ = problem_->max_moment;
-  gross_slip_centre_ = problem_->gross_slip_centre;
 }
 
 // The step solver on the 2D grid's problem, and the histories a total formulation cannot follow.

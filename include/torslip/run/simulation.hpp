@@ -142,8 +142,11 @@ class Simulation {
   void set_up_rings(const Compliance& compliance);
   void set_up_grid(const Compliance& compliance);
   void set_up_grid_solver(const Compliance& compliance);
-  // A normal load that changes: the element loads at P, the friction bounds and the largest moment.
+  // A normal load that changes: the element (or ring) loads at P, the friction bounds and the
+  // largest moment.
   void set_normal_load(double P);
+  // The scene with the largest normal load of its history (the contact the grid or rings cover).
+  SceneConfig largest_contact() const;
   double load_ = 0.0;          // the normal load of the current friction bounds, N
   Eigen::VectorXd load_area_;  // each element's area inside the contact at that load, m²
   Eigen::VectorXd pressure_;   // each element's normal force at that load over its area, Pa

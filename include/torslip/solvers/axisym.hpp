@@ -39,6 +39,11 @@ inline constexpr double ring_grading = 1.5;
 // pressure); `n` rings across the radius. Throws InputError when the scene is not axisymmetric.
 Rings build_rings(const SceneConfig& scene, int n, double grading = ring_grading);
 
+// A Hertz pressure p0 (1 − r²/a²)^{1/2} of radius a on fixed rings (those of the largest contact of a
+// history whose normal load changes): each ring's normal force (N, zero beyond a) and its area
+// inside the circle r <= a (m²).
+void hertz_ring_loads(const Rings& rings, double a, double p0, Eigen::VectorXd& force, Eigen::VectorXd& area);
+
 // The rings as the driver's and the recorders' elements: element i sits at the ring's moment
 // radius on the +x axis from the centre, (x, y) = (x_c + r_i, y_c), so that its (x, y) force
 // components are the (radial, circumferential) ones and Σ (x − x_c) F_y is the exact annulus moment
@@ -67,6 +72,9 @@ Eigen::MatrixXd ring_influence(const Rings& rings, double compliance);
 // scales of the residual (the ring counterparts of ContactProblem's).
 struct RingProblem {
   RingProblem(const Rings& rings, double compliance);
+  // New normal forces on the rings (N; zero on a ring outside the contact, whose traction is then
+  // held at zero): the friction bounds and the scales that follow from them.
+  void set_ring_forces(const Eigen::VectorXd& P);
   const Rings& rings;
   double compliance = 0.0;  // c = 1/G1 + 1/G2, 1/Pa
   Eigen::MatrixXd C;        // m/Pa

@@ -12,8 +12,6 @@ namespace torslip {
 
 RingProblem::RingProblem(const Rings& r, double c) : rings(r), compliance(c), C(ring_influence(r, c)) {
   const int n = r.size();
-  g = r.friction.cwiseProduct(r.P);
-  bound = g.cwiseQuotient(r.area);
   rho.resize(n);
   double self = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -21,9 +19,15 @@ RingProblem::RingProblem(const Rings& r, double c) : rings(r), compliance(c), C(
     self += C(i, i) / r.area[i];
   }
   rho_mean = n / self;
-  radius = std::sqrt(g.dot(r.r.cwiseProduct(r.r)) / g.sum());
-  lever = g.dot(r.r);
-  max_moment = bound.dot(r.moment);  // = Σ g_i r_i: r_i is the moment radius m_i / area_i
+  set_ring_forces(r.P);
+}
+
+void RingProblem::set_ring_forces(const Eigen::VectorXd& P) {
+  g = rings.friction.cwiseProduct(P);
+  bound = g.cwiseQuotient(rings.area);
+  radius = std::sqrt(g.dot(rings.r.cwiseProduct(rings.r)) / g.sum());
+  lever = g.dot(rings.r);
+  max_moment = bound.dot(rings.moment);  // = Σ g_i r_i: r_i is the moment radius m_i / area_i
 }
 
 Residual ring_residual(const RingProblem& p, const Eigen::VectorXd& tau_old, const Eigen::VectorXd& tau,
@@ -35,7 +39,10 @@ Residual ring_residual(const RingProblem& p, const Eigen::VectorXd& tau_old, con
   const double g_mean = p.g.mean();
   for (int i = 0; i < n; ++i) {
     const double t = p.bound[i];
-    res.cone = std::max(res.cone, std::max(std::abs(tau[i]) - t, 0.0) / t);
+    // A ring outside the contact (t = 0) must carry no traction at all.
+    const double over = std::max(std::abs(tau[i]) - t, 0.0);
+    res.cone =
+        std::max(res.cone, t > 0.0 ? over / t : (over > 0.0 ? std::numeric_limits<double>::infinity() : 0.0));
     const double z = std::clamp(tau[i] + s[i] / p.C(i, i), -t, t);
     res.complementarity = std::max(res.complementarity, p.rings.area[i] * std::abs(tau[i] - z) / g_mean);
   }

@@ -110,7 +110,9 @@ StepReport AxisymSolver::solve(const ContactState& prev, const StepTarget& targe
   const double direction = control == Control::twist ? dtheta_fixed : target.value - prev.M;
   Eigen::VectorXi state = Eigen::VectorXi::Zero(n_);
   for (int i = 0; i < n_; ++i)
-    if (prev.slip.size() == n_ && prev.slip[i] != 0 && tau_old[i] * direction > 0.0)
+    if (p_.bound[i] == 0.0)
+      state[i] = 1;  // outside the contact: its traction is its bound, zero
+    else if (prev.slip.size() == n_ && prev.slip[i] != 0 && tau_old[i] * direction > 0.0)
       state[i] = tau_old[i] > 0.0 ? 1 : -1;
 
   Eigen::VectorXd tau = tau_old, s(n_);
@@ -150,7 +152,7 @@ bool AxisymSolver::next_active_set(const Eigen::VectorXd& tau, const Eigen::Vect
   double worst_violation = -1.0;
   for (int i = 0; i < n_; ++i) {
     const double z = tau[i] + s[i] / p_.C(i, i);
-    fresh[i] = std::abs(z) > p_.bound[i] ? (z > 0.0 ? 1 : -1) : 0;
+    fresh[i] = p_.bound[i] == 0.0 ? 1 : std::abs(z) > p_.bound[i] ? (z > 0.0 ? 1 : -1) : 0;
     const double violation = R.area[i] * std::abs(tau[i] - std::clamp(z, -p_.bound[i], p_.bound[i]));
     if (fresh[i] != state[i] && violation > worst_violation) worst = i, worst_violation = violation;
   }
@@ -169,12 +171,14 @@ bool AxisymSolver::next_active_set(const Eigen::VectorXd& tau, const Eigen::Vect
 // Every ring slipping cannot meet a moment below M_max: keep the ring nearest to sticking.
 void AxisymSolver::keep_one_sticking(const Eigen::VectorXd& tau, const Eigen::VectorXd& s,
                                      Eigen::VectorXi& state) const {
-  int best = 0;
-  for (int i = 1; i < n_; ++i)
-    if (std::abs(tau[i] + s[i] / p_.C(i, i)) / p_.bound[i] <
-        std::abs(tau[best] + s[best] / p_.C(best, best)) / p_.bound[best])
-      best = i;
-  state[best] = 0;
+  int best = -1;
+  double nearest = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    if (p_.bound[i] == 0.0) continue;  // outside the contact: never sticks
+    const double ratio = std::abs(tau[i] + s[i] / p_.C(i, i)) / p_.bound[i];
+    if (best < 0 || ratio < nearest) best = i, nearest = ratio;
+  }
+  if (best >= 0) state[best] = 0;
 }
 
 // The report, with why the iteration stopped short, and the rigid motion: a rotation dθ about
@@ -217,7 +221,7 @@ void AxisymSolver::end_state(const ContactState& prev, const Eigen::VectorXd& ta
     const double F = tau[i] * R.area[i];
     next.F[2 * i + 1] = F;  // (radial, circumferential) = (x, y) at the ring's element
     next.s[2 * i + 1] = s[i];
-    next.slip[i] = std::abs(tau[i] + s[i] / p_.C(i, i)) > p_.bound[i] ? 1 : 0;
+    next.slip[i] = p_.bound[i] > 0.0 && std::abs(tau[i] + s[i] / p_.C(i, i)) > p_.bound[i] ? 1 : 0;
     rep.dissipation += F * s[i];
   }
   next.M = tau.dot(R.moment);

@@ -60,7 +60,30 @@ double graded(double r, double near, double far) {
   return sum;
 }
 
+// The normal force of a Hertz pressure p0 (1 − r²/a²)^{1/2} on the ring lo <= r <= hi (zero
+// beyond a): (2π/3) p0 a² (A^{3/2} − B^{3/2}), A = 1 − (lo/a)², B = 1 − (hi/a)², written without the
+// difference of nearly equal powers: A^{3/2} − B^{3/2} = (A − B)(A + √(AB) + B)/(√A + √B).
+double hertz_ring_force(double lo, double hi, double a, double p0) {
+  if (lo >= a) return 0.0;
+  hi = std::min(hi, a);
+  const double A = (a - lo) * (a + lo) / (a * a), B = (a - hi) * (a + hi) / (a * a);
+  const double sA = std::sqrt(A), sB = std::sqrt(B);
+  return 2.0 * pi / 3.0 * p0 * a * a * ((hi - lo) * (hi + lo) / (a * a)) * (A + sA * sB + B) / (sA + sB);
+}
+
 }  // namespace
+
+void hertz_ring_loads(const Rings& rings, double a, double p0, Eigen::VectorXd& force,
+                      Eigen::VectorXd& area) {
+  const int n = rings.size();
+  force.resize(n);
+  area.resize(n);
+  for (int i = 0; i < n; ++i) {
+    force[i] = hertz_ring_force(rings.lo[i], rings.hi[i], a, p0);
+    const double lo = std::min(rings.lo[i], a), hi = std::min(rings.hi[i], a);
+    area[i] = pi * (hi - lo) * (hi + lo);
+  }
+}
 
 double ring_kernel_offset(double r, double d) {
   const double s = r + d;
@@ -149,15 +172,7 @@ Rings build_rings(const SceneConfig& scene, int n, double grading) {
     R.area[i] = pi * w * (hi + lo);
     R.moment[i] = 2.0 * pi / 3.0 * w * (hi * hi + hi * lo + lo * lo);
     R.r[i] = R.moment[i] / R.area[i];
-    if (hertz) {
-      // (2π/3) p0 a² (A^{3/2} − B^{3/2}), A = 1 − (lo/a)², B = 1 − (hi/a)², written without the
-      // difference of nearly equal powers: A^{3/2} − B^{3/2} = (A − B)(A + √(AB) + B)/(√A + √B).
-      const double A = (a - lo) * (a + lo) / (a * a), B = (a - hi) * (a + hi) / (a * a);
-      const double sA = std::sqrt(A), sB = std::sqrt(B);
-      R.P[i] = 2.0 * pi / 3.0 * p * a * a * (w * (hi + lo) / (a * a)) * (A + sA * sB + B) / (sA + sB);
-    } else {
-      R.P[i] = p * R.area[i];
-    }
+    R.P[i] = hertz ? hertz_ring_force(lo, hi, a, p) : p * R.area[i];
   }
   R.load = hertz ? 2.0 * pi / 3.0 * p * a * a : p * pi * a * a;
   return R;
