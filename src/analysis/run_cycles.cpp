@@ -72,8 +72,8 @@ void write_cycles_group(const std::string& path, bool twist_controlled) {
   const h5::Handle group = check(H5Gcreate2(file.get(), "/cycles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                                  H5Gclose, path, "/cycles");
   for (std::size_t c = 0; c < names.size(); ++c)
-    h5::write_vector(group.get(), names[c], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, columns[c].data(),
-                     columns[c].size(), "", path);
+    h5::write_vector_at(group.get(), "/cycles", names[c], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                        columns[c].data(), columns[c].size(), "", path);
 }
 
 }  // namespace torslip

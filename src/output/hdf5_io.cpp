@@ -63,7 +63,13 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
 
 void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
                   hsize_t n, const std::string& units, const std::string& path) {
-  const std::string what = "dataset /grid/" + name;
+  write_vector_at(group, "/grid", name, file_type, mem_type, data, n, units, path);
+}
+
+void write_vector_at(hid_t group, const std::string& group_path, const std::string& name, hid_t file_type,
+                     hid_t mem_type, const void* data, hsize_t n, const std::string& units,
+                     const std::string& path) {
+  const std::string what = "dataset " + group_path + "/" + name;
   Handle space = check(H5Screate_simple(1, &n, nullptr), H5Sclose, path, what);
   Handle ds =
       check(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),

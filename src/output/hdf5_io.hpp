@@ -71,7 +71,11 @@ void write_scalar_attribute(hid_t obj, const std::string& name, hid_t file_type,
   check(H5Awrite(attr.get(), mem_type, &value), path, what);
 }
 
-// A fixed-size 1-D dataset of /grid written whole, with a "units" attribute unless units is empty.
+// A fixed-size 1-D dataset of the group at group_path (for messages) written whole, with a "units"
+// attribute unless units is empty; write_vector is that of /grid.
+void write_vector_at(hid_t group, const std::string& group_path, const std::string& name, hid_t file_type,
+                     hid_t mem_type, const void* data, hsize_t n, const std::string& units,
+                     const std::string& path);
 void write_vector(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
                   hsize_t n, const std::string& units, const std::string& path);
 

@@ -299,7 +299,8 @@ void Hdf5Recorder::write_dataset(const std::string& group, const std::string& na
     from = to + 1;
   }
   for (const auto& [key, value] : group_attributes) write_string_attribute(g.get(), key, value, m.path);
-  write_vector(g.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size(), units, m.path);
+  write_vector_at(g.get(), "/" + level, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size(),
+                  units, m.path);
   check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");
 }
 

@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <stdexcept>
 
+#include "output/hdf5_io.hpp"
 #include "torslip/reference/scene_reference.hpp"
 
 namespace torslip {
@@ -22,77 +22,39 @@ constexpr std::size_t curve_points_max = 8000;
 constexpr int traction_radii = 600;  // r from 0 to a
 constexpr int cycle_points = 200;    // per half of the dissipation curve
 
-// One HDF5 identifier, closed with its H5?close when it goes out of scope.
-struct Id {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  Id(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  ~Id() {
-    if (id >= 0) close(id);
-  }
-};
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  H5Eclear2(H5E_DEFAULT);
-  throw std::runtime_error("cannot write " + path + ": " + what + " of /reference");
-}
-
-hid_t check(hid_t id, const std::string& path, const std::string& what) {
-  if (id < 0) fail(path, what);
-  return id;
-}
-
-void write_scalar(hid_t obj, const std::string& name, hid_t type, const void* value,
-                  const std::string& path) {
-  const Id space(check(H5Screate(H5S_SCALAR), path, name), H5Sclose);
-  const Id attr(check(H5Acreate2(obj, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT), path, name),
-                H5Aclose);
-  if (H5Awrite(attr.id, type, value) < 0) fail(path, name);
-}
+using h5::check;
+using h5::Handle;
 
 void write_number(hid_t obj, const std::string& name, double value, const std::string& path) {
-  write_scalar(obj, name, H5T_NATIVE_DOUBLE, &value, path);
+  h5::write_scalar_attribute(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value, path);
 }
 
 void write_flag(hid_t obj, const std::string& name, bool value, const std::string& path) {
-  const int v = value ? 1 : 0;
-  write_scalar(obj, name, H5T_NATIVE_INT, &v, path);
+  h5::write_scalar_attribute(obj, name, H5T_STD_I32LE, H5T_NATIVE_INT, value ? 1 : 0, path);
 }
 
-void write_text(hid_t obj, const std::string& name, const std::string& value, const std::string& path) {
-  const Id type(check(H5Tcopy(H5T_C_S1), path, name), H5Tclose);
-  H5Tset_size(type.id, H5T_VARIABLE);
-  H5Tset_cset(type.id, H5T_CSET_UTF8);
-  const char* text = value.c_str();
-  write_scalar(obj, name, type.id, &text, path);
+// A 1-D float64 dataset of the group at group_path, with its `units` string attribute.
+void write_series(hid_t group, const std::string& group_path, const std::string& name,
+                  const std::vector<double>& v, const char* units, const std::string& path) {
+  h5::write_vector_at(group, group_path, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size(), units,
+                      path);
 }
 
-// A 1-D float64 dataset with its `units` string attribute.
-void write_series(hid_t group, const std::string& name, const std::vector<double>& v, const char* units,
-                  const std::string& path) {
-  const hsize_t n = v.size();
-  const Id space(check(H5Screate_simple(1, &n, nullptr), path, name), H5Sclose);
-  const Id set(
-      check(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-            path, name),
-      H5Dclose);
-  if (n > 0 && H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    fail(path, name);
-  write_text(set.id, "units", units, path);
+Handle make_group(hid_t parent, const char* name, const std::string& path) {
+  return check(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, path,
+               std::string("group ") + name + " of /reference");
 }
 
 // Steps the file holds: the length of /series/step (0 without it).
 std::size_t recorded_steps(hid_t file) {
   if (H5Lexists(file, "/series", H5P_DEFAULT) <= 0 || H5Lexists(file, "/series/step", H5P_DEFAULT) <= 0)
     return 0;
-  const Id set(H5Dopen2(file, "/series/step", H5P_DEFAULT), H5Dclose);
-  if (set.id < 0) return 0;
-  const Id space(H5Dget_space(set.id), H5Sclose);
+  const Handle set(H5Dopen2(file, "/series/step", H5P_DEFAULT), H5Dclose);
+  if (set.get() < 0) return 0;
+  const Handle space(H5Dget_space(set.get()), H5Sclose);
   hsize_t dims[1] = {0};
-  if (space.id < 0 || H5Sget_simple_extent_ndims(space.id) != 1) return 0;
-  H5Sget_simple_extent_dims(space.id, dims, nullptr);
+  if (space.get() < 0 || H5Sget_simple_extent_ndims(space.get()) != 1) return 0;
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   return static_cast<std::size_t>(dims[0]);
 }
 
@@ -139,7 +101,7 @@ bool usable(const SceneReference& r) {
 
 void write_attributes(hid_t g, const SceneReference& ref, const ReferencePath& steps,
                       const std::string& path) {
-  write_text(g, "name", ref.name, path);
+  h5::write_string_attribute(g, "name", ref.name, path);
   write_flag(g, "hertz", ref.hertz, path);
   write_number(g, "a", ref.a, path);
   write_number(g, "p0", ref.p0, path);
@@ -156,9 +118,9 @@ void write_attributes(hid_t g, const SceneReference& ref, const ReferencePath& s
 void write_curve(hid_t g, const SceneReference& ref, Control control, const std::vector<double>& values,
                  const std::string& path) {
   const ReferencePath curve = reference_path(ref, control, refined(values));
-  const Id cg(check(H5Gcreate2(g, "curve", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "curve"), H5Gclose);
-  write_series(cg.id, "M", curve.M, "N*m", path);
-  write_series(cg.id, "twist", curve.twist, "rad", path);
+  const Handle cg = make_group(g, "curve", path);
+  write_series(cg.get(), "/reference/curve", "M", curve.M, "N*m", path);
+  write_series(cg.get(), "/reference/curve", "twist", curve.twist, "rad", path);
 }
 
 void write_cycle(hid_t g, const SceneReference& ref, const std::string& path) {
@@ -166,10 +128,10 @@ void write_cycle(hid_t g, const SceneReference& ref, const std::string& path) {
   std::vector<double> amplitude, energy;
   for (double ci : c)
     amplitude.push_back(ref.moment_at_stick_radius(ci)), energy.push_back(ref.cycle_dissipation(ci));
-  const Id yg(check(H5Gcreate2(g, "cycle", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "cycle"), H5Gclose);
-  write_series(yg.id, "stick_radius", c, "m", path);
-  write_series(yg.id, "amplitude", amplitude, "N*m", path);
-  write_series(yg.id, "dissipation", energy, "J", path);
+  const Handle yg = make_group(g, "cycle", path);
+  write_series(yg.get(), "/reference/cycle", "stick_radius", c, "m", path);
+  write_series(yg.get(), "/reference/cycle", "amplitude", amplitude, "N*m", path);
+  write_series(yg.get(), "/reference/cycle", "dissipation", energy, "J", path);
 }
 
 void write_traction(hid_t g, const SceneReference& ref, Control control, const std::vector<double>& values,
@@ -177,11 +139,11 @@ void write_traction(hid_t g, const SceneReference& ref, Control control, const s
   const std::vector<double> r = linspace(0.0, ref.a, traction_radii);
   std::vector<double> bound;
   for (double ri : r) bound.push_back(ref.f * ref.pressure(ri));
-  const Id tg(check(H5Gcreate2(g, "traction", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "traction"),
-              H5Gclose);
-  write_series(tg.id, "r", r, "m", path);
-  write_series(tg.id, "tau", reference_traction(ref, control, values, r), "Pa", path);
-  write_series(tg.id, "friction_bound", bound, "Pa", path);
+  const Handle tg = make_group(g, "traction", path);
+  write_series(tg.get(), "/reference/traction", "r", r, "m", path);
+  write_series(tg.get(), "/reference/traction", "tau", reference_traction(ref, control, values, r), "Pa",
+               path);
+  write_series(tg.get(), "/reference/traction", "friction_bound", bound, "Pa", path);
 }
 
 }  // namespace
@@ -191,23 +153,23 @@ void write_reference_group(const std::string& path, const SceneConfig& scene,
   const std::optional<SceneReference> ref = contact_reference(scene);
   if (!ref || !usable(*ref)) return;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const Id file(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), path, "opening the file"), H5Fclose);
-  const std::size_t n = std::min(recorded_steps(file.id), targets.size());
+  const Handle file =
+      check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, path, "opening the file");
+  const std::size_t n = std::min(recorded_steps(file.get()), targets.size());
   std::vector<double> values;
   for (std::size_t i = 0; i < n; ++i) values.push_back(targets[i].value);
   const Control control = scene.history.control;
   const ReferencePath steps = reference_path(*ref, control, values);
-  const Id g(
-      check(H5Gcreate2(file.id, "/reference", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path, "the group"),
-      H5Gclose);
-  write_attributes(g.id, *ref, steps, path);
-  write_series(g.id, "M", steps.M, "N*m", path);
-  write_series(g.id, "twist", steps.twist, "rad", path);
-  write_series(g.id, "stick_radius", steps.stick_radius, "m", path);
-  write_curve(g.id, *ref, control, values, path);
+  const Handle g = check(H5Gcreate2(file.get(), "/reference", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         H5Gclose, path, "group /reference");
+  write_attributes(g.get(), *ref, steps, path);
+  write_series(g.get(), "/reference", "M", steps.M, "N*m", path);
+  write_series(g.get(), "/reference", "twist", steps.twist, "rad", path);
+  write_series(g.get(), "/reference", "stick_radius", steps.stick_radius, "m", path);
+  write_curve(g.get(), *ref, control, values, path);
   // Each costs tens of milliseconds: only where the run has cycles or a traction field to set it beside.
-  if (steps.reversed) write_cycle(g.id, *ref, path);
-  if (scene.output.traction && !values.empty()) write_traction(g.id, *ref, control, values, path);
+  if (steps.reversed) write_cycle(g.get(), *ref, path);
+  if (scene.output.traction && !values.empty()) write_traction(g.get(), *ref, control, values, path);
 }
 
 }  // namespace torslip
