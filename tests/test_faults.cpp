@@ -163,18 +163,20 @@ TEST(Faults, SigkillLeavesCompleteRowsAndAReadableHdf5File) {
   const std::string h5 = (d / "out.h5").string();
   const std::string cmd =
       "/usr/bin/python3 -c \"import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
-      "m = f['/series/M'][:]; t = f['/fields/traction']; "
-      "print(len(m), t.shape[0], int((m == m).all()))\" " +
+      "m = f['/series/M'][:]; t = f['/fields/traction']; k = min(len(m), t.shape[0]); "
+      "print(len(m), t.shape[0], int((m[:k] == m[:k]).all()))\" " +
       h5 + " 2>&1";
   const torslip::testing::CommandResult py = torslip::testing::capture(cmd);
   const std::string& out = py.output;
   ASSERT_EQ(py.status, 0) << out;
   long n = -1, nt = -1, finite = -1;
   std::istringstream(out) >> n >> nt >> finite;
-  EXPECT_GE(n, csv.rows) << out;
-  EXPECT_LE(n, csv.rows + 1) << "at most the step being written when the kill came" << out;
-  EXPECT_EQ(nt, n) << out;
-  EXPECT_EQ(finite, 1) << "no NaN fill in /series/M: " << out;
+  // A kill inside an append (SIGKILL cannot be held off) may leave one dataset a step longer than
+  // another (docs/OUTPUT.md: read the shortest length); every step before it is whole.
+  const long whole = std::min(n, nt);
+  EXPECT_GE(whole, csv.rows) << out;
+  EXPECT_LE(std::max(n, nt), csv.rows + 1) << "at most the step being written when the kill came" << out;
+  EXPECT_EQ(finite, 1) << "no NaN fill in the whole steps of /series/M: " << out;
   EXPECT_EQ(series_length(h5, "/series/M"), n);
   std::printf("[faults] SIGKILL after %d rows: CSV %d complete rows, h5py reads /series/M of %ld\n",
               at_signal, csv.rows, n);
