@@ -43,15 +43,20 @@ void channels_section(int n, std::ostream& out) {
       << " elements across 2a, cone solver, FFT operator, loaded from the\n"
          "unloaded state to M = 0.26 N*m (half the largest moment), once by the moment alone and once with\n"
          "Fx = 288 N (0.3 fP) beside it (history.control: {x: force}), in one step and in ten. Each row\n"
-         "in a child process of its own; the ratio is the time per step against the moment-alone row\n"
-         "with the same steps, measured in this run.\n\n"
+         "in a child process of its own, the fastest of three runs; the ratio is the time per step against\n"
+         "the moment-alone row with the same steps, measured in this run.\n\n"
          "| load | N | set-up (s) | time per step (s) | ratio | Newton iterations | CG iterations | peak "
          "memory "
          "(MiB) |\n"
          "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   double alone = 0.0;
   for (const Case& c : cases) {
-    const StepRun r = run_in_child(spheres(n, c.control, c.segments));
+    // The fastest of three runs: on a shared machine the others' load only ever adds time.
+    StepRun r = run_in_child(spheres(n, c.control, c.segments));
+    for (int repeat = 1; repeat < 3 && r.ok; ++repeat) {
+      const StepRun again = run_in_child(spheres(n, c.control, c.segments));
+      if (again.ok && again.step_sum < r.step_sum) r = again;
+    }
     out << "| " << c.name << " | ";
     if (!r.ok) {
       out << "- | - | - | - | - | - | failed: " << r.why << " |\n";
