@@ -49,6 +49,7 @@ struct BenchCommand {
   bool accuracy = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
+  std::vector<std::string> accuracy_forms = {"hertz", "profile"};
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -96,6 +97,13 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->delimiter(',')
       ->capture_default_str();
   c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
+  c.app
+      ->add_option("--accuracy-forms", c.accuracy_forms,
+                   "its forms of the scene: hertz (the pressure prescribed), "
+                   "profile (the surfaces, the pressure from the normal solve)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"hertz", "profile"}))
+      ->capture_default_str();
 }
 
 struct CyclesCommand {
@@ -163,7 +171,11 @@ int bench_command(const BenchCommand& c) {
                   << torslip::max_grid_n << " elements across\n";
         return torslip::exit_bad_input;
       }
-    torslip::bench::accuracy_section(c.accuracy_grids, c.accuracy_csv, report);
+    std::vector<torslip::bench::TorsionForm> forms;
+    for (const std::string& f : c.accuracy_forms)
+      forms.push_back(f == "hertz" ? torslip::bench::TorsionForm::hertz
+                                   : torslip::bench::TorsionForm::profile);
+    torslip::bench::accuracy_section(c.accuracy_grids, forms, c.accuracy_csv, report);
     return 0;
   }
   if (c.normal) {

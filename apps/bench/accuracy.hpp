@@ -1,10 +1,17 @@
 // Time to accuracy on CONTACT's torsion scene (apps/bench/accuracy.cpp).
 #pragma once
+#include <ostream>
+#include <string>
 #include <vector>
 
 namespace torslip::bench {
 
+// How the scene gives the contact: the Hertz pressure prescribed (`contact.hertz`), or the two
+// surfaces (`contact.profile`), the pressure then from the grid's own normal solve.
+enum class TorsionForm { hertz, profile };
+
 struct AccuracyRow {
+  TorsionForm form = TorsionForm::hertz;
   int across = 0, elements = 0;
   double setup_cold = 0.0, run_cold = 0.0;  // s: the first run, with an empty FFTW wisdom cache
   double setup_warm = 0.0, run_warm = 0.0;  // s: the second, with the wisdom the first left
@@ -12,21 +19,17 @@ struct AccuracyRow {
   double error = 0.0;                       // N·m: largest |M − Lubkin/Masing| over the 30 steps
 };
 
-// One row per grid (elements across 2a), each run twice by the program in a process of its own.
-std::vector<AccuracyRow> accuracy_rows(const std::vector<int>& grids);
+// One row per form and grid (elements across 2a), each run twice by the program in a process of
+// its own.
+std::vector<AccuracyRow> accuracy_rows(const std::vector<int>& grids, const std::vector<TorsionForm>& forms);
 
 // The closed form's largest moment of the scene, 3πfPa/16, N·m.
 double torsion_max_moment();
 
-}  // namespace torslip::bench
-
-#include <ostream>
-#include <string>
-
-namespace torslip::bench {
-
-// The section's Markdown tables on `out` (one per grid, then the time to each accuracy level
-// beside CONTACT's figures); the rows also as CSV at `csv` unless it is empty.
-void accuracy_section(const std::vector<int>& grids, const std::string& csv, std::ostream& out);
+// The section's Markdown tables on `out` (one per grid, the error of the two forms side by side,
+// then the time to each accuracy level beside CONTACT's figures); the rows also as CSV at `csv`
+// unless it is empty.
+void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionForm>& forms,
+                      const std::string& csv, std::ostream& out);
 
 }  // namespace torslip::bench

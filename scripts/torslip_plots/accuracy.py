@@ -14,7 +14,7 @@ def _read(path):
     with open(path) as f:
         header = f.readline().strip().split(",")
         for line in f:
-            if line.startswith("# CONTACT"):
+            if line.startswith("# CONTACT") or line.startswith("# form"):
                 continue
             if line.startswith("#"):
                 contact.append([float(v) for v in line[1:].split(",")])
@@ -28,14 +28,20 @@ def plot_accuracy(path, outdir):
     if not rows:
         return note(f"{path}: no rows, accuracy plot skipped")
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    err = np.array([r["error"] for r in rows]) * 1e3
-    for key, style, label in (("run_warm", "o-", "torslip, warm FFTW wisdom cache"),
-                              ("run_cold", "s--", "torslip, first run (empty cache)")):
-        t = np.array([r[key] for r in rows])
-        ax.plot(t, err, style, ms=5, label=label, mfc="none" if "cold" in key else None)
-    for r in rows:
-        ax.annotate(f"{int(r['across'])}", (r["run_warm"], r["error"] * 1e3), xytext=(4, 4),
-                    textcoords="offset points", fontsize=7)
+    # form 0: the Hertz pressure prescribed; 1: the profile form, its pressure from the normal solve
+    # (a CSV of before the form column has the Hertz form only).
+    for form, name, colour in ((0, "Hertz pressure", "C0"), (1, "profile, own normal solve", "C1")):
+        sel = [r for r in rows if int(r.get("form", 0)) == form]
+        if not sel:
+            continue
+        err = np.array([r["error"] for r in sel]) * 1e3
+        for key, style, when in (("run_warm", "o-", "warm FFTW wisdom cache"), ("run_cold", "s--", "first run")):
+            t = np.array([r[key] for r in sel])
+            ax.plot(t, err, style, color=colour, ms=5, label=f"torslip, {name}, {when}",
+                    mfc="none" if "cold" in key else None)
+        for r in sel:
+            ax.annotate(f"{int(r['across'])}", (r["run_warm"], r["error"] * 1e3), xytext=(4, 4),
+                        textcoords="offset points", fontsize=7)
     if contact:
         c = np.array(contact)
         ax.plot(c[:, 1], c[:, 2] * 1e3, "k^", ms=8, mfc="none", label="CONTACT, measured elsewhere")

@@ -1,0 +1,149 @@
+// The tables of `torslip bench --accuracy` (apps/bench/accuracy.cpp runs the grids): one row per
+// form and grid, the two forms' errors on the same grids, and the time to each accuracy level
+// beside CONTACT's figures.
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "accuracy.hpp"
+#include "tables.hpp"
+
+namespace torslip::bench {
+namespace {
+
+// CONTACT's own figures on this scene, measured on a 2-core machine of this kind (not here):
+// whole run and the largest moment error over the 30 steps (its moments printed to 4 digits).
+struct Published {
+  int across;
+  double run, error;  // s, N·m
+};
+constexpr Published kContact[] = {{40, 0.78, 0.05e-3}, {300, 151.0, 0.01e-3}};
+
+const char* form_label(TorsionForm form) {
+  return form == TorsionForm::hertz ? "Hertz pressure" : "profile (own normal solve)";
+}
+
+void grid_table(const std::vector<AccuracyRow>& rows, double M_max, std::ostream& out) {
+  out << "| form | across 2a | elements | set-up, cold cache (s) | whole run, cold (s) | set-up, warm (s) | "
+         "whole run, warm (s) | set-up share, warm | time per step (s) | largest moment error (N·mm) | of "
+         "M_max |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const AccuracyRow& r : rows)
+    out << "| " << form_label(r.form) << " | " << r.across << " | " << r.elements << " | "
+        << sig3(r.setup_cold) << " | " << sig3(r.run_cold) << " | " << sig3(r.setup_warm) << " | "
+        << sig3(r.run_warm) << " | " << fixed(100.0 * r.setup_warm / r.run_warm, 0) << " % | "
+        << sig3(r.step_mean) << " | " << sig3(r.error * 1e3) << " | " << sig3(100.0 * r.error / M_max)
+        << " % |\n";
+}
+
+const AccuracyRow* find_row(const std::vector<AccuracyRow>& rows, TorsionForm form, int across) {
+  for (const AccuracyRow& r : rows)
+    if (r.form == form && r.across == across) return &r;
+  return nullptr;
+}
+
+// The observed order of the error between two grids, or "-".
+std::string order(const AccuracyRow* coarse, const AccuracyRow* fine) {
+  if (!coarse || !fine || !(coarse->error > 0.0) || !(fine->error > 0.0)) return "-";
+  return fixed(std::log(coarse->error / fine->error) / std::log(double(fine->across) / coarse->across), 2);
+}
+
+// The two forms on the grids both ran: the error constant, and its order between grids.
+void error_table(const std::vector<AccuracyRow>& rows, std::ostream& out) {
+  out << "\n| across 2a | Hertz pressure: error (N·mm) | order | profile: error (N·mm) | order | Hertz / "
+         "profile |\n|---|---|---|---|---|---|\n";
+  const AccuracyRow *hz_prev = nullptr, *pr_prev = nullptr;
+  for (const AccuracyRow& r : rows) {
+    if (r.form != TorsionForm::hertz) continue;
+    const AccuracyRow* pr = find_row(rows, TorsionForm::profile, r.across);
+    if (!pr) continue;
+    out << "| " << r.across << " | " << sig3(r.error * 1e3) << " | " << order(hz_prev, &r) << " | "
+        << sig3(pr->error * 1e3) << " | " << order(pr_prev, pr) << " | " << sig3(r.error / pr->error)
+        << " |\n";
+    hz_prev = &r;
+    pr_prev = pr;
+  }
+}
+
+// The cheapest (warm) whole run of a grid of `form` within `level` (N·m), or none.
+const AccuracyRow* cheapest(const std::vector<AccuracyRow>& rows, TorsionForm form, double level) {
+  const AccuracyRow* best = nullptr;
+  for (const AccuracyRow& r : rows)
+    if (r.form == form && r.error <= level && (!best || r.run_warm < best->run_warm)) best = &r;
+  return best;
+}
+
+// CONTACT's cheapest figure within `level`, or none.
+const Published* contact_within(double level) {
+  for (const Published& p : kContact)
+    if (p.error <= level) return &p;
+  return nullptr;
+}
+
+std::string reached(const AccuracyRow* t) {
+  return t ? std::to_string(t->across) + " across, " + sig3(t->run_warm) + " s (cold " + sig3(t->run_cold) +
+                 " s)"
+           : "not reached";
+}
+
+std::string ratio(const AccuracyRow* t, const Published* c) {
+  return t && c ? sig3(t->run_warm / c->run) : "–";
+}
+
+void level_table(const std::vector<AccuracyRow>& rows, double M_max, std::ostream& out) {
+  out << "\n| accuracy (of M_max) | N·mm | Hertz pressure: grid, whole run (warm cache) | profile: grid, "
+         "whole run "
+         "(warm cache) | CONTACT (measured elsewhere): grid, whole run | Hertz / CONTACT | profile / CONTACT "
+         "|\n"
+         "|---|---|---|---|---|---|---|\n";
+  // Round levels, and CONTACT's own two (0.05 and 0.01 N·mm): between them its time is the same.
+  for (double level : {1e-2, 1e-3, 5e-4, kContact[0].error / M_max, 3e-4, kContact[1].error / M_max, 1e-4}) {
+    const double e = level * M_max;
+    const AccuracyRow* hz = cheapest(rows, TorsionForm::hertz, e);
+    const AccuracyRow* pr = cheapest(rows, TorsionForm::profile, e);
+    const Published* c = contact_within(e);
+    out << "| " << sig3(100.0 * level) << " % | " << sig3(e * 1e3) << " | " << reached(hz) << " | "
+        << reached(pr) << " | "
+        << (c ? std::to_string(c->across) + " across, " + sig3(c->run) + " s" : "no figure") << " | "
+        << ratio(hz, c) << " | " << ratio(pr, c) << " |\n";
+  }
+}
+
+void write_csv(const std::vector<AccuracyRow>& rows, double M_max, const std::string& path) {
+  std::ofstream f(path);
+  f << "form,across,elements,setup_cold,run_cold,setup_warm,run_warm,step_mean,error,error_fraction\n";
+  f.precision(17);
+  for (const AccuracyRow& r : rows)
+    f << (r.form == TorsionForm::hertz ? 0 : 1) << ',' << r.across << ',' << r.elements << ',' << r.setup_cold
+      << ',' << r.run_cold << ',' << r.setup_warm << ',' << r.run_warm << ',' << r.step_mean << ',' << r.error
+      << ',' << r.error / M_max << '\n';
+  f << "# form: 0 Hertz pressure, 1 profile (own normal solve)\n";
+  f << "# CONTACT, measured elsewhere: across,run,error\n";
+  for (const Published& p : kContact) f << "# " << p.across << ',' << p.run << ',' << p.error << '\n';
+}
+
+}  // namespace
+
+void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionForm>& forms,
+                      const std::string& csv, std::ostream& out) {
+  const double M_max = torsion_max_moment();
+  const std::vector<AccuracyRow> rows = accuracy_rows(grids, forms);
+  out << "Time to accuracy on CONTACT's torsion scene: sphere R = 100 mm on a steel flat, P = 1516.4835 N (a "
+         "= 1 mm), f = 0.1, twist control: 10 steps of +1.5e-4 rad, 20 of -1.5e-4 rad; `solver.method: "
+         "cone`. "
+         "Two forms of the scene: the Hertz pressure prescribed (`contact.hertz`, `grid.n` across 2a), and "
+         "the two surfaces (`contact.profile`: the sphere on a flat, CONTACT's window [−1.1 mm, 1.1 mm]², "
+         "cells of side 2a/across), the pressure from the grid's own normal solve. Each grid runs twice as "
+         "`torslip run` in a process of its own (process start to files closed): first with an empty FFTW "
+         "wisdom cache, then with the cache the first run left. The error is the largest |M − "
+         "M_Lubkin/Masing| over the 30 steps; M_max = 3πfPa/16 = "
+      << sig3(M_max * 1e3) << " N·mm.\n\n";
+  grid_table(rows, M_max, out);
+  error_table(rows, out);
+  level_table(rows, M_max, out);
+  out << "\nCONTACT's figures were measured on a 2-core machine of this kind, not in this run: 0.78 s at 40 "
+         "across (within 0.05 N·mm), 151 s at 300 across (within 0.01 N·mm, the 4 digits it prints).\n";
+  if (!csv.empty()) write_csv(rows, M_max, csv);
+}
+
+}  // namespace torslip::bench
