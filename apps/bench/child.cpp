@@ -11,6 +11,7 @@
 #include <exception>
 
 #include "torslip/input/scene.hpp"
+#include "torslip/normal/profile_contact.hpp"
 #include "torslip/run/simulation.hpp"
 
 namespace torslip::bench {
@@ -25,6 +26,10 @@ StepRun measure_run(const std::string& yaml) {
     Simulation sim(scene);
     c.elements = sim.grid().size();
     c.setup = sim.setup_time();
+    if (const ProfileContact* pc = sim.profile()) {
+      c.normal_time = pc->normal.wall_time;
+      c.normal_iterations = pc->normal.iterations;
+    }
     std::string message;
     const RunStatus status = sim.run(
         [&](const StepData& d) {

@@ -12,8 +12,10 @@ struct StepRun {
   double setup = 0.0;     // s, wall: grid, operator (FFTW planning), problem
   double step_sum = 0.0;  // s, wall, over the steps
   double step_max = 0.0;
-  double twist = 0.0;     // at the end
-  double peak_mib = 0.0;  // the child's peak resident memory
+  double twist = 0.0;        // at the end
+  double peak_mib = 0.0;     // the child's peak resident memory
+  double normal_time = 0.0;  // s, a profile contact's normal solve (in set-up)
+  int normal_iterations = 0;
   char why[256] = {};
 };
 

@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <iomanip>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "bench.hpp"
+#include "child.hpp"
 #include "tables.hpp"
 #include "torslip/normal/normal.hpp"
 #include "torslip/reference/normal_contact.hpp"
@@ -22,7 +25,7 @@ struct NormalRow {
 
 // CONTACT's sphere (R = 0.1 m on a flat, steel, a = 1 mm) with about `elements` in contact: the
 // window 2.5 a across, so that the contact is (2/2.5)² π/4 of its cells.
-NormalRow normal_row(int elements) {
+NormalRow normal_row(int elements, bool nested) {
   const double E_star = 207.0e9 / (2.0 * (1.0 - 0.09)), P = 1516.4835, R = 0.1;
   const reference::HertzEllipse hz = reference::hertz_ellipse(0.5 / R, 0.5 / R, P, E_star);
   GridConfig g;
@@ -33,7 +36,7 @@ NormalRow normal_row(int elements) {
     for (int ix = 0; ix < L.nx; ++ix)
       g0[ix + static_cast<long long>(L.nx) * iy] = (L.x(ix) * L.x(ix) + L.y(iy) * L.y(iy)) / (2.0 * R);
   const NormalOperator K(L, E_star);
-  const NormalSolution s = solve_normal(K, g0, P);
+  const NormalSolution s = nested ? solve_normal_nested(K, E_star, g0, P) : solve_normal(K, g0, P);
   NormalRow row;
   row.cells = L.cells();
   row.contact = (s.pressure.array() > 0.0).count();
@@ -49,31 +52,89 @@ NormalRow normal_row(int elements) {
   return row;
 }
 
+void normal_table_row(const NormalRow& r, const NormalRow& previous, int n, bool nested, std::ostream& out) {
+  out << "| " << (nested ? "nested" : "spread") << " | " << n << " | " << r.cells << " | " << r.contact
+      << " | " << r.iterations << " | " << bench::sig3(r.seconds) << " | "
+      << bench::sig3(r.seconds / std::max(1, r.iterations)) << " | ";
+  if (previous.contact > 0)
+    out << std::setprecision(2) << std::fixed
+        << std::log(r.seconds / previous.seconds) / std::log(double(r.contact) / previous.contact)
+        << std::defaultfloat;
+  else
+    out << "-";
+  out << " | " << bench::sig3(r.bytes / 1e6) << " | " << std::setprecision(2) << r.residual << " | "
+      << r.p0_error << " | " << r.approach_error << " |\n"
+      << std::defaultfloat << std::flush;
+}
+
+// CONTACT's torsion scene as a profile (the sphere on a flat, its window [−1.1 mm, 1.1 mm]²)
+// with `across` elements across 2a, its first twist step only.
+std::string first_step_scene(int across) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
+       "contact:\n  profile:\n    body1: {sphere: {R: 0.1}}\n    body2: {flat: {}}\n    P: 1516.4835\n"
+       "    window: {size: [0.0022, 0.0022]}\n"
+    << "grid: {h: " << 2.0e-3 / across << "}\n"
+    << "history:\n  control: twist\n  segments:\n    - ramp: {to: 1.5e-4, steps: 1}\n"
+       "solver: {method: cone}\n";
+  return s.str();
+}
+
+// The first load step, the normal solve then the tangential step, beside CONTACT's first step
+// (its table, measured elsewhere on two machines: the faster figure).
+void first_step_table(std::ostream& out) {
+  struct Contact {
+    int across;
+    double first_step;  // s
+  };
+  constexpr Contact kContact[] = {{40, 0.066}, {100, 0.51}, {300, 8.1}};
+  out << "\n### A first load step: the normal solve, then the tangential step\n\n"
+         "CONTACT's torsion scene as a profile contact (sphere R = 0.1 m on a steel flat, P = 1516.4835 N, "
+         "f = 0.1, CONTACT's window [−1.1 mm, 1.1 mm]², cells of side 2a/across), its first twist step of "
+         "1.5e-4 rad, in a process of its own. Set-up: the window lattice, the normal operator, the "
+         "normal solve, the tangential operator and solver (FFTW planning included).\n\n"
+         "| across 2a | in contact | normal solve (s) | CG iterations | first tangential step (s) | normal + "
+         "tangential (s) | set-up, all (s) | peak memory (MiB) | CONTACT's first step, measured elsewhere "
+         "(s) "
+         "| torslip / CONTACT |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Contact& c : kContact) {
+    const bench::StepRun r = bench::run_in_child(first_step_scene(c.across));
+    if (!r.ok) {
+      out << "| " << c.across << " | failed: " << r.why << " |\n";
+      continue;
+    }
+    const double step = r.normal_time + r.step_sum;
+    out << "| " << c.across << " | " << r.elements << " | " << bench::sig3(r.normal_time) << " | "
+        << r.normal_iterations << " | " << bench::sig3(r.step_sum) << " | " << bench::sig3(step) << " | "
+        << bench::sig3(r.setup) << " | " << bench::sig3(r.peak_mib) << " | " << bench::sig3(c.first_step)
+        << " | " << bench::sig3(step / c.first_step) << " |\n"
+        << std::flush;
+  }
+}
+
 }  // namespace
 
 int run_normal_bench(const std::vector<int>& sizes, std::ostream& out) {
   out << "### The normal solve (Polonsky and Keer's CG, FFT products)\n\n"
       << "Hertz sphere R = 0.1 m on a flat, steel, P = 1516.4835 N (a = 1 mm), on a window 2.5 a across; "
          "tolerance 1e-10.\n\n"
-      << "| target N | cells | in contact | iterations | time (s) | time per iteration (s) | slope of time "
-         "against N | memory (MB) | residual | p0 error | approach error |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  NormalRow previous;
-  for (int n : sizes) {
-    const NormalRow r = normal_row(n);
-    out << "| " << n << " | " << r.cells << " | " << r.contact << " | " << r.iterations << " | "
-        << bench::sig3(r.seconds) << " | " << bench::sig3(r.seconds / std::max(1, r.iterations)) << " | ";
-    if (previous.contact > 0)
-      out << std::setprecision(2) << std::fixed
-          << std::log(r.seconds / previous.seconds) / std::log(double(r.contact) / previous.contact)
-          << std::defaultfloat;
-    else
-      out << "-";
-    out << " | " << bench::sig3(r.bytes / 1e6) << " | " << std::setprecision(2) << r.residual << " | "
-        << r.p0_error << " | " << r.approach_error << " |\n"
-        << std::flush;
-    previous = r;
+      << "| start | target N | cells | in contact | iterations | time (s) | time per iteration (s) | slope "
+         "of "
+         "time against N | memory (MB) | residual | p0 error | approach error |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (bool nested : {false, true}) {
+    NormalRow previous;
+    for (int n : sizes) {
+      const NormalRow r = normal_row(n, nested);
+      normal_table_row(r, previous, n, nested, out);
+      previous = r;
+    }
   }
+  out << "\nstart: `spread`, P spread over the lowest tenth of the initial gap; `nested`, the solution on "
+         "the lattice of twice the cell side, recursively from 40 000 cells (what a profile contact takes). "
+         "Time: the solve, the coarse lattices' operators included; memory: the finest lattice's.\n";
+  first_step_table(out);
   return 0;
 }
 

@@ -1,5 +1,7 @@
-// A height map's file, CSV or .npy (height_map.hpp).
+// A height map's file, CSV, .npy or HDF5 (height_map.hpp).
 #include "height_map.hpp"
+
+#include <hdf5.h>
 
 #include <cmath>
 #include <cstdint>
@@ -94,18 +96,89 @@ void read_npy(const Reader& r, const Node& at, const std::string& key, const std
   }
 }
 
+// Closes an HDF5 identifier when it leaves scope.
+struct H5Id {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~H5Id() {
+    if (id >= 0) close(id);
+  }
+};
+
+// The dataset hm.dataset of an HDF5 file: 2-D, rows along y, of any integer or floating-point
+// type (HDF5 converts it to double).
+void read_hdf5(const Reader& r, const Node& file_at, const std::string& file_key, const Node& at,
+               const std::string& key, const std::filesystem::path& p, HeightMapConfig& hm) {
+  H5E_auto2_t old_func = nullptr;
+  void* old_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // the errors below say what went wrong
+  struct Restore {
+    H5E_auto2_t f;
+    void* d;
+    ~Restore() { H5Eset_auto2(H5E_DEFAULT, f, d); }
+  } restore{old_func, old_data};
+  const H5Id file{std::filesystem::is_regular_file(p) ? H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT) : -1,
+                  H5Fclose};
+  if (file.id < 0) r.fail(file_at, file_key, "cannot open the height map " + p.string() + " as an HDF5 file");
+  const H5Id set{H5Lexists(file.id, hm.dataset.c_str(), H5P_DEFAULT) > 0
+                     ? H5Dopen2(file.id, hm.dataset.c_str(), H5P_DEFAULT)
+                     : -1,
+                 H5Dclose};
+  if (set.id < 0) r.fail(at, key, p.string() + " has no dataset '" + hm.dataset + "'");
+  const H5Id type{H5Dget_type(set.id), H5Tclose}, space{H5Dget_space(set.id), H5Sclose};
+  const H5T_class_t kind = H5Tget_class(type.id);
+  if (kind != H5T_FLOAT && kind != H5T_INTEGER)
+    r.fail(at, key, p.string() + ": the dataset '" + hm.dataset + "' must hold numbers");
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space.id) != 2 || H5Sget_simple_extent_dims(space.id, dims, nullptr) != 2 ||
+      dims[0] * dims[1] > (1ULL << 28))
+    r.fail(at, key,
+           p.string() + ": the dataset '" + hm.dataset +
+               "' must be two-dimensional (rows along y, x along a row), of at most 2^28 heights");
+  hm.ny = static_cast<int>(dims[0]);
+  hm.nx = static_cast<int>(dims[1]);
+  hm.heights.resize(static_cast<std::size_t>(dims[0] * dims[1]));
+  if (H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, hm.heights.data()) < 0)
+    r.fail(at, key, p.string() + ": cannot read the dataset '" + hm.dataset + "'");
+}
+
 }  // namespace
 
+bool is_hdf5_path(const std::string& path) {
+  const std::string e = std::filesystem::path(path).extension().string();
+  return e == ".h5" || e == ".hdf5";
+}
+
+namespace {
+
+std::filesystem::path scene_relative(const Reader& r, const std::string& path) {
+  const std::filesystem::path written(path);
+  return written.is_absolute() ? written : r.base_dir() / written;
+}
+
+// The checks of every height map, whatever its file.
+void check_heights(const Reader& r, const Node& at, const std::string& key, const HeightMapConfig& hm) {
+  if (hm.nx < 2 || hm.ny < 2) r.fail(at, key, "the height map needs at least 2 x 2 heights");
+  for (double z : hm.heights)
+    if (!std::isfinite(z)) r.fail(at, key, "the height map holds a height that is not a finite number");
+}
+
+}  // namespace
+
+void read_hdf5_height_file(const Reader& r, const Node& file_at, const std::string& file_key,
+                           const Node& set_at, const std::string& set_key, HeightMapConfig& hm) {
+  read_hdf5(r, file_at, file_key, set_at, set_key, scene_relative(r, hm.path), hm);
+  check_heights(r, set_at, set_key, hm);
+}
+
 void read_height_file(const Reader& r, const Node& at, const std::string& key, HeightMapConfig& hm) {
-  const std::filesystem::path written(hm.path);
-  const std::filesystem::path p = written.is_absolute() ? written : r.base_dir() / written;
+  const std::filesystem::path p = scene_relative(r, hm.path);
   if (p.extension() == ".npy")
     read_npy(r, at, key, p, hm);
   else
     read_csv(r, at, key, p, hm);
-  if (hm.nx < 2 || hm.ny < 2) r.fail(at, key, "the height map needs at least 2 x 2 heights");
-  for (double z : hm.heights)
-    if (!std::isfinite(z)) r.fail(at, key, "the height map holds a height that is not a finite number");
+  check_heights(r, at, key, hm);
 }
 
 }  // namespace torslip::input

@@ -67,12 +67,22 @@ void read_shape(const Reader& r, const Node& n, const std::string& path, Kind ki
 }
 
 HeightMapConfig read_height_map(const Reader& r, const Node& n, const std::string& path) {
-  const Map m(r, n, path, {"file", "spacing"});
+  const Map m(r, n, path, {"file", "dataset", "spacing"});
   HeightMapConfig hm;
   hm.mark = r.mark(n);
   hm.path = r.text(m.require("file"), m.path("file"));
   hm.spacing = m.positive("spacing");
-  read_height_file(r, m.require("file"), m.path("file"), hm);
+  const bool hdf5 = is_hdf5_path(hm.path);
+  if (hdf5 && !m.has("dataset"))
+    r.fail(n, path, "an HDF5 height map needs `dataset`, the path of its 2-D array of heights in the file");
+  if (!hdf5 && m.has("dataset"))
+    r.fail(m.require("dataset"), m.path("dataset"), "`dataset` is for an HDF5 file (.h5, .hdf5) only");
+  if (hdf5) {
+    hm.dataset = r.text(m.require("dataset"), m.path("dataset"));
+    read_hdf5_height_file(r, m.require("file"), m.path("file"), m.require("dataset"), m.path("dataset"), hm);
+  } else {
+    read_height_file(r, m.require("file"), m.path("file"), hm);
+  }
   return hm;
 }
 

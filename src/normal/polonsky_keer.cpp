@@ -75,7 +75,7 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
                                                 : 20 + static_cast<int>(10.0 * std::sqrt(double(N)));
   NormalSolution s;
   Eigen::VectorXd& p = s.pressure;
-  p = initial_pressure(g0, P, area);
+  p = options.start.size() == N ? options.start : initial_pressure(g0, P, area);
   Eigen::VectorXd u(N), g(N), t = Eigen::VectorXd::Zero(N), r(N);
   double G_old = 1.0;
   bool conjugate = false;  // false after cells were let in: restart from the steepest descent

@@ -51,7 +51,8 @@ struct RegionConfig {
 // A measured surface added to a body's shape: heights (m, towards the other body) on a regular
 // grid of `spacing` (m), row-major (x along a row), centred on the origin.
 struct HeightMapConfig {
-  std::string path;  // as written in the scene
+  std::string path;     // as written in the scene
+  std::string dataset;  // the 2-D dataset of an HDF5 file (.h5, .hdf5); empty for CSV and .npy
   double spacing = 0.0;
   int nx = 0, ny = 0;
   std::vector<double> heights;  // ny rows of nx values, read at parse time

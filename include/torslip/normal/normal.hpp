@@ -78,6 +78,9 @@ struct NormalSolution {
 struct NormalOptions {
   double tolerance = 1e-10;  // on NormalResidual::max()
   int max_iterations = 0;    // 0: 20 + 10 sqrt(cells)
+  // The first pressure per cell (Pa, >= 0, finite gap wherever > 0); empty: P spread over the
+  // cells whose initial gap is within the lowest tenth of its range.
+  Eigen::VectorXd start;
 };
 
 // Polonsky and Keer's (1999) constrained conjugate gradients, the load prescribed: CG on the
@@ -86,6 +89,15 @@ struct NormalOptions {
 // cell (+infinity where no contact can be); P: the load, N.
 NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, double P,
                             const NormalOptions& options = {});
+
+// The same solve started from the solution on the lattice of twice the cell side (the pressure
+// of each coarse cell on its four), found the same way down to lattices of under `nested_cells`
+// cells: the fine CG then starts near the answer (docs/THEORY.md, "Nested start"). The periodic
+// kind, and lattices under `nested_cells`, solve directly. E_star: the operator's modulus, Pa.
+// wall_time includes the coarse solves and their operators; iterations are the finest lattice's.
+NormalSolution solve_normal_nested(const NormalOperator& K, double E_star, const Eigen::VectorXd& g0,
+                                   double P, const NormalOptions& options = {},
+                                   long long nested_cells = 40000);
 
 // The residual of a candidate pressure (the approach is the mean gap over the cells with pressure).
 NormalResidual normal_residual(const NormalOperator& K, const Eigen::VectorXd& g0, double P,
