@@ -1,11 +1,13 @@
 // `torslip bench --accuracy`: time to a given accuracy on CONTACT's torsion scene (a sphere of
 // R = 100 mm on a steel flat, a = 1 mm, f = 0.1, 10 twist steps up and 20 down) on the 2-D grid.
 // Each grid is run twice by the program itself, as a user runs it (process start to files
-// closed): first with an empty FFTW wisdom cache, then with the cache the first run left.
+// closed): first with an empty FFTW wisdom cache, then with the cache the first run left (three
+// times, or as many as fit in 20 s; the median).
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -95,12 +97,29 @@ AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir) {
   r.run_cold = whole_run(scene, h5, wisdom);
   const RunFile cold = read_run_file(h5.string());
   r.setup_cold = cold.number_attributes.at("setup_time");
-  r.run_warm = whole_run(scene, h5, wisdom);
-  const RunFile warm = read_run_file(h5.string());
-  r.setup_warm = warm.number_attributes.at("setup_time");
+  // Warm runs: three, or as many as fit in 20 s (one at least); the row is the median run's,
+  // since on a shared machine a single run can lose a third of its time to other processes.
+  struct Warm {
+    double run, setup, step_mean;
+  };
+  std::vector<Warm> warm_runs;
+  RunFile warm;
+  double spent = 0.0;
+  while (warm_runs.size() < 3 && (warm_runs.empty() || spent < 20.0)) {
+    const double t = whole_run(scene, h5, wisdom);
+    warm = read_run_file(h5.string());
+    const std::vector<double>& wall = warm.series.at("wall_time");
+    warm_runs.push_back({t, warm.number_attributes.at("setup_time"),
+                         std::accumulate(wall.begin(), wall.end(), 0.0) / static_cast<double>(wall.size())});
+    spent += t;
+  }
+  std::sort(warm_runs.begin(), warm_runs.end(), [](const Warm& x, const Warm& y) { return x.run < y.run; });
+  const Warm& median = warm_runs[warm_runs.size() / 2];
+  r.run_warm = median.run;
+  r.setup_warm = median.setup;
+  r.step_mean = median.step_mean;
+  r.warm_runs = static_cast<int>(warm_runs.size());
   r.elements = static_cast<int>(warm.number_attributes.at("elements"));
-  const std::vector<double>& wall = warm.series.at("wall_time");
-  r.step_mean = std::accumulate(wall.begin(), wall.end(), 0.0) / static_cast<double>(wall.size());
   r.error = moment_error(warm, across);
   return r;
 }

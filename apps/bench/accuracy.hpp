@@ -14,9 +14,10 @@ struct AccuracyRow {
   TorsionForm form = TorsionForm::hertz;
   int across = 0, elements = 0;
   double setup_cold = 0.0, run_cold = 0.0;  // s: the first run, with an empty FFTW wisdom cache
-  double setup_warm = 0.0, run_warm = 0.0;  // s: the second, with the wisdom the first left
-  double step_mean = 0.0;                   // s, the second run's mean time per step
-  double error = 0.0;                       // N·m: largest |M − Lubkin/Masing| over the 30 steps
+  double setup_warm = 0.0, run_warm = 0.0;  // s: the median of the warm runs, with the wisdom the first left
+  double step_mean = 0.0;                   // s, that run's mean time per step
+  int warm_runs = 0;
+  double error = 0.0;  // N·m: largest |M − Lubkin/Masing| over the 30 steps
 };
 
 // One row per form and grid (elements across 2a), each run twice by the program in a process of

@@ -1,6 +1,7 @@
 // The tables of `torslip bench --accuracy` (apps/bench/accuracy.cpp runs the grids): one row per
 // form and grid, the two forms' errors on the same grids, and the time to each accuracy level
 // beside CONTACT's figures.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -97,7 +98,10 @@ void level_table(const std::vector<AccuracyRow>& rows, double M_max, std::ostrea
          "|\n"
          "|---|---|---|---|---|---|---|\n";
   // Round levels, and CONTACT's own two (0.05 and 0.01 N·mm): between them its time is the same.
-  for (double level : {1e-2, 1e-3, 5e-4, kContact[0].error / M_max, 3e-4, kContact[1].error / M_max, 1e-4}) {
+  std::vector<double> levels = {1e-2, 1e-3, 5e-4, kContact[0].error / M_max, 3e-4, kContact[1].error / M_max,
+                                1e-4};
+  std::sort(levels.rbegin(), levels.rend());
+  for (double level : levels) {
     const double e = level * M_max;
     const AccuracyRow* hz = cheapest(rows, TorsionForm::hertz, e);
     const AccuracyRow* pr = cheapest(rows, TorsionForm::profile, e);
@@ -133,9 +137,11 @@ void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionFo
          "cone`. "
          "Two forms of the scene: the Hertz pressure prescribed (`contact.hertz`, `grid.n` across 2a), and "
          "the two surfaces (`contact.profile`: the sphere on a flat, CONTACT's window [−1.1 mm, 1.1 mm]², "
-         "cells of side 2a/across), the pressure from the grid's own normal solve. Each grid runs twice as "
-         "`torslip run` in a process of its own (process start to files closed): first with an empty FFTW "
-         "wisdom cache, then with the cache the first run left. The error is the largest |M − "
+         "cells of side 2a/across), the pressure from the grid's own normal solve. Each grid runs as "
+         "`torslip "
+         "run` in a process of its own (process start to files closed): first with an empty FFTW wisdom "
+         "cache (cold), then with the cache the first run left (warm: three runs, or as many as fit in 20 s, "
+         "and the median of them). The error is the largest |M − "
          "M_Lubkin/Masing| over the 30 steps; M_max = 3πfPa/16 = "
       << sig3(M_max * 1e3) << " N·mm.\n\n";
   grid_table(rows, M_max, out);

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "bench.hpp"
 #include "child.hpp"
@@ -81,14 +82,23 @@ std::string first_step_scene(int across) {
   return s.str();
 }
 
-// The first load step, the normal solve then the tangential step, beside CONTACT's first step
-// (its table, measured elsewhere on two machines: the faster figure).
-void first_step_table(std::ostream& out) {
-  struct Contact {
-    int across;
-    double first_step;  // s
-  };
-  constexpr Contact kContact[] = {{40, 0.066}, {100, 0.51}, {300, 8.1}};
+// CONTACT's first step on its table's grids (measured elsewhere on two machines: the faster).
+struct ContactFirstStep {
+  int across;
+  double seconds;
+};
+constexpr ContactFirstStep kContactFirstStep[] = {{40, 0.066}, {100, 0.51}, {300, 8.1}};
+
+// The first load step on each of CONTACT's grids, each in a child process of its own.
+std::vector<bench::StepRun> first_step_runs() {
+  std::vector<bench::StepRun> runs;
+  for (const ContactFirstStep& c : kContactFirstStep)
+    runs.push_back(bench::run_in_child(first_step_scene(c.across)));
+  return runs;
+}
+
+// The first load step, the normal solve then the tangential step, beside CONTACT's first step.
+void first_step_table(const std::vector<bench::StepRun>& runs, std::ostream& out) {
   out << "\n### A first load step: the normal solve, then the tangential step\n\n"
          "CONTACT's torsion scene as a profile contact (sphere R = 0.1 m on a steel flat, P = 1516.4835 N, "
          "f = 0.1, CONTACT's window [−1.1 mm, 1.1 mm]², cells of side 2a/across), its first twist step of "
@@ -98,8 +108,9 @@ void first_step_table(std::ostream& out) {
          "tangential (s) | set-up, all (s) | peak memory (MiB) | CONTACT's first step, measured elsewhere "
          "(s) "
          "| torslip / CONTACT |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Contact& c : kContact) {
-    const bench::StepRun r = bench::run_in_child(first_step_scene(c.across));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const bench::StepRun& r = runs[i];
+    const ContactFirstStep& c = kContactFirstStep[i];
     if (!r.ok) {
       out << "| " << c.across << " | failed: " << r.why << " |\n";
       continue;
@@ -107,15 +118,17 @@ void first_step_table(std::ostream& out) {
     const double step = r.normal_time + r.step_sum;
     out << "| " << c.across << " | " << r.elements << " | " << bench::sig3(r.normal_time) << " | "
         << r.normal_iterations << " | " << bench::sig3(r.step_sum) << " | " << bench::sig3(step) << " | "
-        << bench::sig3(r.setup) << " | " << bench::sig3(r.peak_mib) << " | " << bench::sig3(c.first_step)
-        << " | " << bench::sig3(step / c.first_step) << " |\n"
-        << std::flush;
+        << bench::sig3(r.setup) << " | " << bench::sig3(r.peak_mib) << " | " << bench::sig3(c.seconds)
+        << " | " << bench::sig3(step / c.seconds) << " |\n";
   }
 }
 
 }  // namespace
 
 int run_normal_bench(const std::vector<int>& sizes, std::ostream& out) {
+  // The children first: a child forked after this process started FFTW's threads could wait
+  // forever on a lock one of them held at the fork.
+  const std::vector<bench::StepRun> first = first_step_runs();
   out << "### The normal solve (Polonsky and Keer's CG, FFT products)\n\n"
       << "Hertz sphere R = 0.1 m on a flat, steel, P = 1516.4835 N (a = 1 mm), on a window 2.5 a across; "
          "tolerance 1e-10.\n\n"
@@ -134,7 +147,7 @@ int run_normal_bench(const std::vector<int>& sizes, std::ostream& out) {
   out << "\nstart: `spread`, P spread over the lowest tenth of the initial gap; `nested`, the solution on "
          "the lattice of twice the cell side, recursively from 40 000 cells (what a profile contact takes). "
          "Time: the solve, the coarse lattices' operators included; memory: the finest lattice's.\n";
-  first_step_table(out);
+  first_step_table(first, out);
   return 0;
 }
 

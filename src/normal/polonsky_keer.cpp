@@ -79,9 +79,14 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
   Eigen::VectorXd u(N), g(N), t = Eigen::VectorXd::Zero(N), r(N);
   double G_old = 1.0;
   bool conjugate = false;  // false after cells were let in: restart from the steepest descent
+  bool u_updated = false;  // u = K p from the last step's products (no cell clipped or let in)
   for (s.iterations = 0;; ++s.iterations) {
-    K.apply(p, u);
+    if (!u_updated) K.apply(p, u);
     s.approach = centred_gap(g0, u, p, P, area, g, s.residual);
+    if (s.residual.max() <= options.tolerance && u_updated) {  // confirm on a fresh product
+      K.apply(p, u);
+      s.approach = centred_gap(g0, u, p, P, area, g, s.residual);
+    }
     if (s.residual.max() <= options.tolerance) {
       s.converged = true;
       break;
@@ -105,9 +110,12 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
       if (p[k] > 0.0) gt += g[k] * t[k], rt += (r[k] - r_mean) * t[k];
     const double tau = rt > 0.0 ? gt / rt : 0.0;
     // The step, p >= 0 kept; cells that overlap without pressure enter with a steepest step.
-    bool entered = false;
+    bool entered = false, clipped = false;
     for (Eigen::Index k = 0; k < N; ++k) {
-      if (p[k] > 0.0) p[k] = std::max(0.0, p[k] - tau * t[k]);
+      if (p[k] > 0.0) {
+        clipped = clipped || p[k] - tau * t[k] < 0.0;
+        p[k] = std::max(0.0, p[k] - tau * t[k]);
+      }
       if (p[k] == 0.0 && g[k] < 0.0) {
         p[k] = -tau * g[k];
         entered = entered || p[k] > 0.0;
@@ -117,6 +125,10 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
     const double load = p.sum() * area;
     if (!(load > 0.0)) break;  // nothing carries the load: cannot happen with g0 finite somewhere
     p *= P / load;
+    // Where the step moved the pressure along t alone, K p follows from K t without a product:
+    // one FFT product an iteration instead of two once the contact has settled.
+    u_updated = !entered && !clipped;
+    if (u_updated) u = (P / load) * (u - tau * r);
   }
   s.gap = g;
   s.contact_area = area * static_cast<double>((p.array() > 0.0).count());
