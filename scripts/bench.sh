@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the benchmark tables of docs/PERFORMANCE.md (between its bench markers; with
 # --accuracy, the time-to-accuracy section between its accuracy markers, and its plot data in
-# outputs/bench_accuracy.csv for `scripts/plot.py --accuracy`).
+# outputs/bench_accuracy.csv for `scripts/plot.py --accuracy`; with --normal, the normal solve's
+# section between its normal markers).
 #   scripts/bench.sh [torslip bench options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,7 @@ tmp=$(mktemp)
 marker=bench
 extra=()
 for a in "$@"; do
+  if [ "$a" = "--normal" ]; then marker=normal; fi
   if [ "$a" = "--accuracy" ]; then
     marker=accuracy
     mkdir -p outputs

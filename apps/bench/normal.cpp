@@ -129,6 +129,7 @@ int run_normal_bench(const std::vector<int>& sizes, std::ostream& out) {
   // The children first: a child forked after this process started FFTW's threads could wait
   // forever on a lock one of them held at the fork.
   const std::vector<bench::StepRun> first = first_step_runs();
+  normal_row(1000, false);  // once unmeasured: the first solve of a process pays its page faults
   out << "### The normal solve (Polonsky and Keer's CG, FFT products)\n\n"
       << "Hertz sphere R = 0.1 m on a flat, steel, P = 1516.4835 N (a = 1 mm), on a window 2.5 a across; "
          "tolerance 1e-10.\n\n"
