@@ -146,7 +146,8 @@ int run_normal_bench(const std::vector<int>& sizes, std::ostream& out) {
     }
   }
   out << "\nstart: `spread`, P spread over the lowest tenth of the initial gap; `nested`, the solution on "
-         "the lattice of twice the cell side, recursively from 40 000 cells (what a profile contact takes). "
+         "the lattice of twice the cell side, recursively from 40 000 cells (solve_normal_nested; a profile "
+         "contact takes the spread start). "
          "Time: the solve, the coarse lattices' operators included; memory: the finest lattice's.\n";
   first_step_table(first, out);
   return 0;

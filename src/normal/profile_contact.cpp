@@ -157,7 +157,7 @@ ProfileContact profile_contact(const SceneConfig& scene) {
     pc.lattice = window_lattice(pc.window, scene.grid);
     if (pc.lattice.nx < 3 || pc.lattice.ny < 3) refuse_coarse_lattice(scene, pc);
     const NormalOperator K(pc.lattice, pc.E_star);
-    pc.normal = solve_normal_nested(K, pc.E_star, initial_gap(prof, pc.lattice), prof.P);
+    pc.normal = solve_normal(K, initial_gap(prof, pc.lattice), prof.P);
     if (!pc.normal.converged) {
       std::ostringstream m;
       m << "at set-up, before step 0: the normal solve did not converge in " << pc.normal.iterations

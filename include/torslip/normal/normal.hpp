@@ -92,9 +92,12 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
 
 // The same solve started from the solution on the lattice of twice the cell side (the pressure
 // of each coarse cell on its four), found the same way down to lattices of under `nested_cells`
-// cells: the fine CG then starts near the answer (docs/THEORY.md, "Nested start"). The periodic
-// kind, and lattices under `nested_cells`, solve directly. E_star: the operator's modulus, Pa.
-// wall_time includes the coarse solves and their operators; iterations are the finest lattice's.
+// cells: the fine CG starts near the answer. The periodic kind, and lattices under
+// `nested_cells`, solve directly. E_star: the operator's modulus, Pa. wall_time includes the
+// coarse solves and their operators; iterations are the finest lattice's. It saves a tenth of
+// the fine iterations and costs more than that in coarse solves and their FFT plans, so profile
+// contacts use solve_normal; `torslip bench --normal` compares the two (docs/THEORY.md, "The
+// normal problem").
 NormalSolution solve_normal_nested(const NormalOperator& K, double E_star, const Eigen::VectorXd& g0,
                                    double P, const NormalOptions& options = {},
                                    long long nested_cells = 40000);
