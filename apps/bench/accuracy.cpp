@@ -1,8 +1,8 @@
 // `torslip bench --accuracy`: time to a given accuracy on CONTACT's torsion scene (a sphere of
 // R = 100 mm on a steel flat, a = 1 mm, f = 0.1, 10 twist steps up and 20 down) on the 2-D grid.
 // Each grid is run twice by the program itself, as a user runs it (process start to files
-// closed): first with an empty FFTW wisdom cache, then with the cache the first run left (three
-// times, or as many as fit in 20 s; the median).
+// closed): first with an empty FFTW wisdom cache, then with the cache the first run left (five
+// times, or as many as fit in 15 s; the median).
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +14,7 @@
 #include <fstream>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "accuracy.hpp"
 #include "tables.hpp"
@@ -97,7 +98,7 @@ AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir) {
   r.run_cold = whole_run(scene, h5, wisdom);
   const RunFile cold = read_run_file(h5.string());
   r.setup_cold = cold.number_attributes.at("setup_time");
-  // Warm runs: three, or as many as fit in 20 s (one at least); the row is the median run's,
+  // Warm runs: five, or as many as fit in 15 s (one at least); the row is the median run's,
   // since on a shared machine a single run can lose a third of its time to other processes.
   struct Warm {
     double run, setup, step_mean;
@@ -105,8 +106,10 @@ AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir) {
   std::vector<Warm> warm_runs;
   RunFile warm;
   double spent = 0.0;
-  while (warm_runs.size() < 3 && (warm_runs.empty() || spent < 20.0)) {
+  while (warm_runs.size() < 5 && (warm_runs.empty() || spent < 15.0)) {
     const double t = whole_run(scene, h5, wisdom);
+    if (!std::isfinite(t))
+      throw std::runtime_error("torslip bench --accuracy: the run of " + scene.string() + " failed");
     warm = read_run_file(h5.string());
     const std::vector<double>& wall = warm.series.at("wall_time");
     warm_runs.push_back({t, warm.number_attributes.at("setup_time"),

@@ -49,6 +49,19 @@ std::string order(const AccuracyRow* coarse, const AccuracyRow* fine) {
   return fixed(std::log(coarse->error / fine->error) / std::log(double(fine->across) / coarse->across), 2);
 }
 
+// The least-squares slope of −log(error) against log(across) over the form's grids, or "-".
+std::string fitted_order(const std::vector<AccuracyRow>& rows, TorsionForm form) {
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  int n = 0;
+  for (const AccuracyRow& r : rows)
+    if (r.form == form && r.error > 0.0) {
+      const double x = std::log(double(r.across)), y = -std::log(r.error);
+      sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+    }
+  if (n < 2) return "-";
+  return fixed((n * sxy - sx * sy) / (n * sxx - sx * sx), 2);
+}
+
 // The two forms on the grids both ran: the error constant, and its order between grids.
 void error_table(const std::vector<AccuracyRow>& rows, std::ostream& out) {
   out << "\n| across 2a | Hertz pressure: error (N·mm) | order | profile: error (N·mm) | order | Hertz / "
@@ -64,6 +77,8 @@ void error_table(const std::vector<AccuracyRow>& rows, std::ostream& out) {
     hz_prev = &r;
     pr_prev = pr;
   }
+  out << "| all grids, fitted | | " << fitted_order(rows, TorsionForm::hertz) << " | | "
+      << fitted_order(rows, TorsionForm::profile) << " | |\n";
 }
 
 // The cheapest (warm) whole run of a grid of `form` within `level` (N·m), or none.
@@ -140,7 +155,7 @@ void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionFo
          "cells of side 2a/across), the pressure from the grid's own normal solve. Each grid runs as "
          "`torslip "
          "run` in a process of its own (process start to files closed): first with an empty FFTW wisdom "
-         "cache (cold), then with the cache the first run left (warm: three runs, or as many as fit in 20 s, "
+         "cache (cold), then with the cache the first run left (warm: five runs, or as many as fit in 15 s, "
          "and the median of them). The error is the largest |M − "
          "M_Lubkin/Masing| over the 30 steps; M_max = 3πfPa/16 = "
       << sig3(M_max * 1e3) << " N·mm.\n\n";
