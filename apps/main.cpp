@@ -50,6 +50,7 @@ struct BenchCommand {
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
   std::vector<std::string> accuracy_forms = {"hertz", "profile"};
+  bool accuracy_machine_cache = false;
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -104,6 +105,8 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->delimiter(',')
       ->check(CLI::IsMember({"hertz", "profile"}))
       ->capture_default_str();
+  c.app->add_flag("--accuracy-machine-cache", c.accuracy_machine_cache,
+                  "its runs warm only, on the machine's own FFTW wisdom cache (for the largest grids)");
 }
 
 struct CyclesCommand {
@@ -175,7 +178,8 @@ int bench_command(const BenchCommand& c) {
     for (const std::string& f : c.accuracy_forms)
       forms.push_back(f == "hertz" ? torslip::bench::TorsionForm::hertz
                                    : torslip::bench::TorsionForm::profile);
-    torslip::bench::accuracy_section(c.accuracy_grids, forms, c.accuracy_csv, report);
+    torslip::bench::accuracy_section(c.accuracy_grids, forms, c.accuracy_csv, report,
+                                     c.accuracy_machine_cache);
     return 0;
   }
   if (c.normal) {

@@ -59,7 +59,10 @@ double whole_run(const fs::path& scene, const fs::path& h5, const fs::path& wisd
   const std::string s = scene.string(), o = h5.string(), c = fs::path(h5).replace_extension(".csv").string();
   const char* argv[] = {exe.c_str(), "run",     s.c_str(), "-o",   o.c_str(),
                         "--csv",     c.c_str(), "--quiet", nullptr};
-  setenv("TORSLIP_FFTW_WISDOM", wisdom.c_str(), 1);
+  if (wisdom.empty())
+    unsetenv("TORSLIP_FFTW_WISDOM");  // the machine's own cache
+  else
+    setenv("TORSLIP_FFTW_WISDOM", wisdom.c_str(), 1);
   const auto t0 = std::chrono::steady_clock::now();
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, exe.c_str(), nullptr, nullptr, const_cast<char**>(argv), environ);
@@ -84,7 +87,7 @@ double moment_error(const RunFile& run, int across) {
   return M.size() == exact.M.size() ? e : std::nan("");
 }
 
-AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir) {
+AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir, bool machine_cache) {
   AccuracyRow r;
   r.form = form;
   r.across = across;
@@ -92,12 +95,14 @@ AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir) {
       std::string(form == TorsionForm::hertz ? "hertz_" : "profile_") + std::to_string(across);
   const fs::path scene = dir / (stem + ".yaml");
   std::ofstream(scene) << torsion_scene(across, form);
-  const fs::path wisdom = dir / ("wisdom_" + stem);
-  fs::remove(wisdom);
+  const fs::path wisdom = machine_cache ? fs::path() : dir / ("wisdom_" + stem);
   const fs::path h5 = dir / (stem + ".h5");
-  r.run_cold = whole_run(scene, h5, wisdom);
-  const RunFile cold = read_run_file(h5.string());
-  r.setup_cold = cold.number_attributes.at("setup_time");
+  r.run_cold = r.setup_cold = std::nan("");
+  if (!machine_cache) {
+    fs::remove(wisdom);
+    r.run_cold = whole_run(scene, h5, wisdom);
+    r.setup_cold = read_run_file(h5.string()).number_attributes.at("setup_time");
+  }
   // Warm runs: five, or as many as fit in 15 s (one at least); the row is the median run's,
   // since on a shared machine a single run can lose a third of its time to other processes.
   struct Warm {
@@ -129,12 +134,13 @@ AccuracyRow measure_grid(int across, TorsionForm form, const fs::path& dir) {
 
 }  // namespace
 
-std::vector<AccuracyRow> accuracy_rows(const std::vector<int>& grids, const std::vector<TorsionForm>& forms) {
+std::vector<AccuracyRow> accuracy_rows(const std::vector<int>& grids, const std::vector<TorsionForm>& forms,
+                                       bool machine_cache) {
   const fs::path dir = fs::temp_directory_path() / ("torslip_bench_accuracy_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::vector<AccuracyRow> rows;
   for (TorsionForm form : forms)
-    for (int n : grids) rows.push_back(measure_grid(n, form, dir));
+    for (int n : grids) rows.push_back(measure_grid(n, form, dir, machine_cache));
   fs::remove_all(dir);
   return rows;
 }

@@ -20,9 +20,11 @@ struct AccuracyRow {
   double error = 0.0;  // N·m: largest |M − Lubkin/Masing| over the 30 steps
 };
 
-// One row per form and grid (elements across 2a), each run twice by the program in a process of
-// its own.
-std::vector<AccuracyRow> accuracy_rows(const std::vector<int>& grids, const std::vector<TorsionForm>& forms);
+// One row per form and grid (elements across 2a), each run by the program in a process of its
+// own: cold with an empty wisdom cache of its own, then warm with what that run left; with
+// `machine_cache`, warm only, on the machine's own cache (the cold columns NaN).
+std::vector<AccuracyRow> accuracy_rows(const std::vector<int>& grids, const std::vector<TorsionForm>& forms,
+                                       bool machine_cache = false);
 
 // The closed form's largest moment of the scene, 3πfPa/16, N·m.
 double torsion_max_moment();
@@ -31,6 +33,6 @@ double torsion_max_moment();
 // then the time to each accuracy level beside CONTACT's figures); the rows also as CSV at `csv`
 // unless it is empty.
 void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionForm>& forms,
-                      const std::string& csv, std::ostream& out);
+                      const std::string& csv, std::ostream& out, bool machine_cache = false);
 
 }  // namespace torslip::bench

@@ -24,6 +24,9 @@ const char* form_label(TorsionForm form) {
   return form == TorsionForm::hertz ? "Hertz pressure" : "profile (own normal solve)";
 }
 
+// A time, or a dash where none was measured.
+std::string seconds(double t) { return std::isfinite(t) ? sig3(t) : "–"; }
+
 void grid_table(const std::vector<AccuracyRow>& rows, double M_max, std::ostream& out) {
   out << "| form | across 2a | elements | set-up, cold cache (s) | whole run, cold (s) | set-up, warm (s) | "
          "whole run, warm (s) | set-up share, warm | time per step (s) | largest moment error (N·mm) | of "
@@ -31,7 +34,7 @@ void grid_table(const std::vector<AccuracyRow>& rows, double M_max, std::ostream
          "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const AccuracyRow& r : rows)
     out << "| " << form_label(r.form) << " | " << r.across << " | " << r.elements << " | "
-        << sig3(r.setup_cold) << " | " << sig3(r.run_cold) << " | " << sig3(r.setup_warm) << " | "
+        << seconds(r.setup_cold) << " | " << seconds(r.run_cold) << " | " << sig3(r.setup_warm) << " | "
         << sig3(r.run_warm) << " | " << fixed(100.0 * r.setup_warm / r.run_warm, 0) << " % | "
         << sig3(r.step_mean) << " | " << sig3(r.error * 1e3) << " | " << sig3(100.0 * r.error / M_max)
         << " % |\n";
@@ -97,8 +100,8 @@ const Published* contact_within(double level) {
 }
 
 std::string reached(const AccuracyRow* t) {
-  return t ? std::to_string(t->across) + " across, " + sig3(t->run_warm) + " s (cold " + sig3(t->run_cold) +
-                 " s)"
+  return t ? std::to_string(t->across) + " across, " + sig3(t->run_warm) + " s (cold " +
+                 seconds(t->run_cold) + " s)"
            : "not reached";
 }
 
@@ -144,9 +147,9 @@ void write_csv(const std::vector<AccuracyRow>& rows, double M_max, const std::st
 }  // namespace
 
 void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionForm>& forms,
-                      const std::string& csv, std::ostream& out) {
+                      const std::string& csv, std::ostream& out, bool machine_cache) {
   const double M_max = torsion_max_moment();
-  const std::vector<AccuracyRow> rows = accuracy_rows(grids, forms);
+  const std::vector<AccuracyRow> rows = accuracy_rows(grids, forms, machine_cache);
   out << "Time to accuracy on CONTACT's torsion scene: sphere R = 100 mm on a steel flat, P = 1516.4835 N (a "
          "= 1 mm), f = 0.1, twist control: 10 steps of +1.5e-4 rad, 20 of -1.5e-4 rad; `solver.method: "
          "cone`. "
@@ -159,6 +162,9 @@ void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionFo
          "and the median of them). The error is the largest |M − "
          "M_Lubkin/Masing| over the 30 steps; M_max = 3πfPa/16 = "
       << sig3(M_max * 1e3) << " N·mm.\n\n";
+  if (machine_cache)
+    out << "These rows ran warm only, on the machine's own FFTW wisdom cache (`--accuracy-machine-cache`): "
+           "warm for a lattice size the machine planned before, and the cold columns are empty.\n\n";
   grid_table(rows, M_max, out);
   error_table(rows, out);
   level_table(rows, M_max, out);
