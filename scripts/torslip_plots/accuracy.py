@@ -53,7 +53,7 @@ def plot_accuracy(path, outdir):
     ax.set_xlabel("whole run, process start to files closed (s)")
     ax.set_ylabel("largest moment error over the 30 steps (N·mm)")
     ax.set_title("CONTACT's torsion scene on the 2-D grid (labels: elements across 2a)", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="lower left")
     ax.grid(True, which="both", alpha=0.3)
     outdir = outdir or os.path.dirname(os.path.abspath(path))
     os.makedirs(outdir, exist_ok=True)
