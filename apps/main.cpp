@@ -15,6 +15,7 @@
 
 #include "bench.hpp"
 #include "bench/accuracy.hpp"
+#include "bench/channels.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
@@ -51,6 +52,7 @@ struct BenchCommand {
   std::string accuracy_csv;
   std::vector<std::string> accuracy_forms = {"hertz", "profile"};
   bool accuracy_machine_cache = false;
+  bool channels = false;
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -107,6 +109,8 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->capture_default_str();
   c.app->add_flag("--accuracy-machine-cache", c.accuracy_machine_cache,
                   "its runs warm only, on the machine's own FFTW wisdom cache (for the largest grids)");
+  c.app->add_flag("--channels", c.channels,
+                  "only the load steps with a tangential force beside the moment, at 300 elements across");
 }
 
 struct CyclesCommand {
@@ -180,6 +184,10 @@ int bench_command(const BenchCommand& c) {
                                    : torslip::bench::TorsionForm::profile);
     torslip::bench::accuracy_section(c.accuracy_grids, forms, c.accuracy_csv, report,
                                      c.accuracy_machine_cache);
+    return 0;
+  }
+  if (c.channels) {
+    torslip::bench::channels_section(300, report);
     return 0;
   }
   if (c.normal) {

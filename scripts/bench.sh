@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates the benchmark tables of docs/PERFORMANCE.md (between its bench markers; with
 # --accuracy, the time-to-accuracy section between its accuracy markers, and its plot data in
-# outputs/bench_accuracy.csv for `scripts/plot.py --accuracy`; with --normal, the normal solve's
-# section between its normal markers).
+# outputs/bench_accuracy.csv for `scripts/plot.py --accuracy`; with --channels, the combined-load
+# steps between its channels markers; with --normal, the normal solve's section between its
+# normal markers).
 #   scripts/bench.sh [torslip bench options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,6 +14,7 @@ tmp=$(mktemp)
 marker=bench
 extra=()
 for a in "$@"; do
+  if [ "$a" = "--channels" ]; then marker=channels; fi
   if [ "$a" = "--normal" ]; then marker=normal; fi
   if [ "$a" = "--accuracy" ]; then
     marker=accuracy
