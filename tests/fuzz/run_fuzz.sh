@@ -13,11 +13,13 @@ CXX="${CXX_FUZZ:-clang++}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/torslip_fuzz.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 
-# Only the parser's sources: it depends on yaml-cpp and Eigen's headers, nothing else.
+# Only the parser's sources: it depends on yaml-cpp, Eigen's headers and HDF5 (height maps read
+# from HDF5 files), nothing else.
 "$CXX" -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I "$root/include" -I "$root/src" -I /usr/include/eigen3 -DTORSLIP_VERSION='"fuzz"' \
+  -I "$root/include" -I "$root/src" -I /usr/include/eigen3 $(pkg-config --cflags hdf5-serial) \
+  -DTORSLIP_VERSION='"fuzz"' \
   "$here/fuzz_scene.cpp" "$root"/src/input/*.cpp "$root/src/history/history.cpp" "$root/src/common/errors.cpp" \
-  -lyaml-cpp -o "$work/fuzz_scene"
+  -lyaml-cpp $(pkg-config --libs hdf5-serial) -o "$work/fuzz_scene"
 
 mkdir -p "$work/corpus" "$work/run"
 cp "$here"/corpus/* "$work/corpus/"
