@@ -54,6 +54,8 @@ fi
 { cat "$out/lubkin_study.csv"; tail -n +2 "$out/lubkin_axisym_study.csv"; } > "$out/lubkin_cone_axisym_study.csv"
 /usr/bin/python3 scripts/plot.py --study "$out/lubkin_cone_axisym_study.csv" --out "$out" >/dev/null
 /usr/bin/python3 scripts/paper_table.py "$out" "$out/extra.md"
+# The two forms of CONTACT's torsion scene: numbers from `scripts/bench.sh --accuracy`, kept apart.
+{ echo; cat "$out/accuracy_forms.md"; } >> "$out/extra.md"
 if [ -f docs/STABILITY.md ]; then
   { echo; echo "## Stability"; echo; echo "(From docs/STABILITY.md.)"; tail -n +2 docs/STABILITY.md | sed 's/^## /### /'; } >> "$out/extra.md"
 fi
