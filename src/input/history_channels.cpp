@@ -34,9 +34,8 @@ void check_normal_load(const Reader& r, const Node& n, const std::string& key, c
                        ChannelRole role, double P) {
   if (!names.hertz_load)
     r.fail(n, key,
-           "P, the normal load, is a channel only of contact.hertz, whose pressure follows from the load; "
-           "regions prescribe their pressures, which a normal load cannot change, and a profile contact "
-           "is pressed by the constant contact.profile.P");
+           "P, the normal load, is a channel only of contact.hertz and contact.profile, whose pressure "
+           "follows from the load; regions prescribe their pressures, which a normal load cannot change");
   if (role == ChannelRole::value && !(P > 0.0))
     r.fail(n, key, "the normal load must be positive (a contact without load has no friction to carry)");
 }
@@ -108,7 +107,7 @@ ChannelNames channel_names(const HistoryConfig& history, const ContactConfig& co
   names.torsion = history.control == Control::moment ? "M" : "twist";
   names.x = history.x == Drive::force ? "Fx" : "dx";
   names.y = history.y == Drive::force ? "Fy" : "dy";
-  if (contact.hertz) names.hertz_load = contact.hertz->P;
+  names.hertz_load = contact_load(contact);
   return names;
 }
 
@@ -155,6 +154,12 @@ void read_cycle_channels(const Reader& r, const Map& m, const ChannelNames& name
 }
 
 // Whether any segment names the x or y channel.
+std::optional<double> contact_load(const ContactConfig& contact) {
+  if (contact.hertz) return contact.hertz->P;
+  if (contact.profile) return contact.profile->P;
+  return std::nullopt;
+}
+
 bool changes_load(const std::vector<SegmentConfig>& segments, double P0) {
   const auto differs = [&](const std::optional<double>& v, double want) { return v && *v != want; };
   for (const auto& s : segments) {

@@ -15,7 +15,7 @@ namespace torslip::input {
 struct ChannelNames {
   std::string torsion = "M";         // M | twist
   std::string x = "Fx", y = "Fy";    // Fx | dx, Fy | dy
-  std::optional<double> hertz_load;  // contact.hertz.P; none on prescribed-pressure regions
+  std::optional<double> hertz_load;  // contact.hertz.P or contact.profile.P; none on regions
   // The channel index (0 torsion, 1 + Side) of a key, or -1 when it is not a channel here.
   int index(const std::string& key) const;
 };
@@ -43,6 +43,8 @@ ChannelEntry read_channels(const Reader& r, const Node& n, const std::string& ke
 void read_cycle_channels(const Reader& r, const Map& m, const ChannelNames& names, SegmentConfig& s);
 // Whether any segment takes the normal load P away from P0 (the contact's load).
 bool changes_load(const std::vector<SegmentConfig>& segments, double P0);
+// The normal load of a load-driven contact (contact.hertz.P or contact.profile.P); none on regions.
+std::optional<double> contact_load(const ContactConfig& contact);
 // Whether any segment gives the x or y channel a value other than 0.
 bool names_tangential(const std::vector<SegmentConfig>& segments);
 

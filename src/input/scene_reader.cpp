@@ -22,6 +22,7 @@
 #include "polygon_checks.hpp"
 #include "profile_reader.hpp"
 #include "torslip/input/solver_choice.hpp"
+#include "wear_reader.hpp"
 #include "yaml_reader.hpp"
 
 namespace torslip {
@@ -173,7 +174,7 @@ void read_contact(const Reader& r, const Node& n, SceneConfig& scene) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// grid
+// grid, history
 
 void read_grid(const Reader& r, const Node& n, GridConfig& grid) {
   const Map m(r, n, "grid", {"n", "h"});
@@ -184,9 +185,6 @@ void read_grid(const Reader& r, const Node& n, GridConfig& grid) {
     grid.h = m.positive("h");
   }
 }
-
-// ---------------------------------------------------------------------------------------------
-// history
 
 std::vector<SegmentConfig> read_segments(const Reader& r, const Node& n, const std::string& key,
                                          const ChannelNames& names);
@@ -322,7 +320,7 @@ void read_history(const Reader& r, const Node& n, const ContactConfig& contact, 
   const Node list = m.require("segments");
   history.segments = read_segments(r, list, m.path("segments"), channel_names(history, contact));
   history.tangential = history.tangential || names_tangential(history.segments);
-  history.varying_load = contact.hertz && changes_load(history.segments, contact.hertz->P);
+  history.varying_load = contact_load(contact) && changes_load(history.segments, *contact_load(contact));
   double total = 0.0;
   for (const auto& s : history.segments) total += count_steps(s);
   if (total > static_cast<double>(max_history_steps)) {
@@ -364,9 +362,8 @@ void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
   if (m.has("tolerance")) {
     const Node t = *m.get("tolerance");
     solver.tolerance = r.number(t, m.path("tolerance"));
-    if (!(solver.tolerance > 0.0 && solver.tolerance < 1.0)) {
+    if (!(solver.tolerance > 0.0 && solver.tolerance < 1.0))
       r.fail(t, m.path("tolerance"), "must satisfy 0 < tolerance < 1, got " + t.Scalar());
-    }
   }
   if (m.has("max_iterations")) solver.max_iterations = m.integer("max_iterations", 1);
   if (m.has("max_bisections")) solver.max_bisections = m.integer("max_bisections", 0, 30);
@@ -387,12 +384,16 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
     const std::string key = m.path("fields");
     output.fields_mark = r.mark(list);
     const std::vector<std::string> names = {
-        "traction", "state", "slip", "slip_accumulated", "dissipation_density", "pressure"};
+        "traction", "state", "slip", "slip_accumulated", "dissipation_density", "pressure", "wear_depth"};
     if (!list.IsSequence())
       r.fail(list, key, "expected a list of " + join(names) + ", got " + describe(list));
-    bool* flags[] = {
-        &output.traction, &output.state, &output.slip, &output.slip_accumulated, &output.dissipation_density,
-        &output.pressure};
+    bool* flags[] = {&output.traction,
+                     &output.state,
+                     &output.slip,
+                     &output.slip_accumulated,  //
+                     &output.dissipation_density,
+                     &output.pressure,
+                     &output.wear_depth};
     for (std::size_t i = 0; i < list.size(); ++i)
       *flags[r.word(list[i], item(key, i), "field", names)] = true;
   }
@@ -412,7 +413,8 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
 
 SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   if (root.IsNull()) throw InputError(Mark{r.file(), 1, 1}, "", "the scene file is empty");
-  const Map m(r, root, "", {"title", "bodies", "friction", "contact", "grid", "history", "solver", "output"});
+  const Map m(r, root, "",
+              {"title", "bodies", "friction", "contact", "grid", "history", "solver", "output", "wear"});
   // Required sections first, so that a missing one is reported before any detail.
   for (const char* key : {"bodies", "contact", "grid", "history"}) m.require(key);
 
@@ -420,20 +422,18 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   read_bodies(r, m.require("bodies"), scene);
   if (m.has("friction")) scene.friction = m.positive("friction");
   read_contact(r, m.require("contact"), scene);
-  if ((scene.contact.hertz || scene.contact.profile) && !scene.friction) {
+  if ((scene.contact.hertz || scene.contact.profile) && !scene.friction)
     r.fail(root, "friction", "missing key 'friction' (the contact takes its Coulomb coefficient from it)");
-  }
-  for (std::size_t i = 0; i < scene.contact.regions.size(); ++i) {
-    if (!scene.contact.regions[i].friction && !scene.friction) {
+  for (std::size_t i = 0; i < scene.contact.regions.size(); ++i)
+    if (!scene.contact.regions[i].friction && !scene.friction)
       throw InputError(scene.contact.regions[i].mark, "friction",
                        "missing key 'friction': contact.regions[" + std::to_string(i) +
                            "] has no friction of its own, so the scene-wide friction is needed");
-    }
-  }
   read_grid(r, m.require("grid"), scene.grid);
   read_history(r, m.require("history"), scene.contact, scene.history);
   if (m.has("solver")) read_solver(r, *m.get("solver"), scene.solver);
   if (m.has("output")) read_output(r, *m.get("output"), scene.output);
+  if (m.has("wear")) read_wear(r, *m.get("wear"), scene);
   // Marks of keys left out point at the section that would hold them, else at the file.
   for (Mark* k : {&scene.solver.method_mark, &scene.solver.operator_mark, &scene.solver.rings_mark})
     if (k->line == 0) *k = scene.solver.mark.line ? scene.solver.mark : Mark{r.file(), 1, 1};

@@ -76,6 +76,8 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
   NormalSolution s;
   Eigen::VectorXd& p = s.pressure;
   p = initial_pressure(g0, P, area);
+  if (options.start && options.start->size() == N && options.start->sum() > 0.0)
+    p = options.start->cwiseMax(0.0) * (P / (options.start->cwiseMax(0.0).sum() * area));
   Eigen::VectorXd u(N), g(N), t = Eigen::VectorXd::Zero(N), r(N);
   double G_old = 1.0;
   bool conjugate = false;  // false after cells were let in: restart from the steepest descent

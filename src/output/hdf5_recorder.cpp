@@ -57,6 +57,8 @@ void check_slip_fields(const std::string& path, const FieldsRequest& fields, con
   check_one(fields.slip, slip.slip, 2 * n, "slip");
   check_one(fields.slip_accumulated, slip.slip_accumulated, n, "slip_accumulated");
   check_one(fields.dissipation_density, slip.dissipation_density, n, "dissipation_density");
+  check_one(fields.wear_depth, slip.wear_depth, n, "wear_depth");
+  check_one(fields.pressure, slip.pressure, n, "pressure");
 }
 
 // The grid's arrays all hold one value per element, and fields need elements to hold.
@@ -102,7 +104,7 @@ struct Hdf5Recorder::Impl {
   Handle file;
   Handle series_group, grid_group, fields_group;
   std::vector<Series> series;
-  Series traction, state, slip, slip_accumulated, dissipation_density;
+  Series traction, state, slip, slip_accumulated, dissipation_density, wear_depth, pressure;
   std::vector<std::int8_t> state_buffer;
 
   void create_series();
@@ -117,6 +119,8 @@ struct Hdf5Recorder::Impl {
     ok = slip.ds.reset() && ok;
     ok = slip_accumulated.ds.reset() && ok;
     ok = dissipation_density.ds.reset() && ok;
+    ok = wear_depth.ds.reset() && ok;
+    ok = pressure.ds.reset() && ok;
     ok = series_group.reset() && ok;
     ok = grid_group.reset() && ok;
     ok = fields_group.reset() && ok;
@@ -195,6 +199,12 @@ void Hdf5Recorder::Impl::create_fields() {
     dissipation_density =
         create_extendible(fields_group.get(), "/fields", "dissipation_density", H5T_IEEE_F64LE,
                           H5T_NATIVE_DOUBLE, {n}, 1, &nan, "J/m^2", path, fields.compression);
+  if (fields.wear_depth)
+    wear_depth = create_extendible(fields_group.get(), "/fields", "wear_depth", H5T_IEEE_F64LE,
+                                   H5T_NATIVE_DOUBLE, {n}, 1, &nan, "m", path, fields.compression);
+  if (fields.pressure)
+    pressure = create_extendible(fields_group.get(), "/fields", "pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                 {n}, 1, &nan, "Pa", path, fields.compression);
 }
 
 Hdf5Recorder::Hdf5Recorder(const std::string& path, std::vector<Column> columns, const ContactGrid& grid,
@@ -259,6 +269,8 @@ void Hdf5Recorder::append(const std::vector<double>& row, const Eigen::VectorXd*
   if (m.fields.slip_accumulated) append_row(m.slip_accumulated, steps, slip.slip_accumulated->data(), m.path);
   if (m.fields.dissipation_density)
     append_row(m.dissipation_density, steps, slip.dissipation_density->data(), m.path);
+  if (m.fields.wear_depth) append_row(m.wear_depth, steps, slip.wear_depth->data(), m.path);
+  if (m.fields.pressure) append_row(m.pressure, steps, slip.pressure->data(), m.path);
   m.steps = steps;
   // Metadata and chunks reach the operating system now: a killed run keeps this step.
   check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.path, "flushing");

@@ -20,6 +20,7 @@
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
+#include "torslip/wear/wear.hpp"
 
 namespace torslip {
 
@@ -42,7 +43,8 @@ std::string output_path(const std::string& option, const std::string& from_scene
 // times, gross_slip under twist control; the load channels Fx, Fy, P (and a Hertz contact's
 // radius) last, so that the other columns keep their places; a profile contact's approach and
 // contact area after them.
-std::vector<Column> series_columns(int n_regions, Control control, bool times, bool hertz, bool profile) {
+std::vector<Column> series_columns(int n_regions, Control control, bool times, bool hertz, bool profile,
+                                   bool wear) {
   std::vector<Column> columns = {{"step", true, "1"},
                                  {"segment", true, "1"},
                                  {"M", false, "N*m"},
@@ -67,6 +69,11 @@ std::vector<Column> series_columns(int n_regions, Control control, bool times, b
   columns.push_back({"P", false, "N"});
   if (hertz) columns.push_back({"contact_radius", false, "m"});
   if (profile) columns.insert(columns.end(), {{"approach", false, "m"}, {"contact_area", false, "m^2"}});
+  if (wear)
+    columns.insert(columns.end(), {{"cycle", true, "1"},
+                                   {"jump", true, "1"},
+                                   {"wear_volume", false, "m^3"},
+                                   {"wear_depth_max", false, "m"}});
   return columns;
 }
 
@@ -227,6 +234,8 @@ class StepRecorder {
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
     append_channels(d, row);
     if (profile_) row.insert(row.end(), {profile_->normal.approach, profile_->normal.contact_area});
+    if (d.wear)
+      row.insert(row.end(), {double(d.cycle), double(d.jump), d.wear->volume(), d.wear->max_depth()});
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
@@ -285,22 +294,27 @@ class StepRecorder {
   // the frictional work per unit area (the element's square, as for the traction).
   SlipFields slip_fields(const StepData& d) {
     const OutputConfig& o = scene_.output;
-    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return {};
+    SlipFields f;
+    if (o.wear_depth && d.wear) f.wear_depth = &d.wear->depth();
+    if (o.pressure && d.normal_force) f.pressure = &(pressure_ = *d.normal_force / (grid_.h * grid_.h));
+    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return f;
     const int n = grid_.size();
     if (slip_sum_.size() != n) slip_sum_ = work_density_ = Eigen::VectorXd::Zero(n);
     for (int k = 0; k < n; ++k) {
       slip_sum_[k] += d.slip->segment<2>(2 * k).norm();
       work_density_[k] += (*d.work)[k] / traction_area_[k];
     }
-    return {o.slip ? d.slip : nullptr, o.slip_accumulated ? &slip_sum_ : nullptr,
-            o.dissipation_density ? &work_density_ : nullptr};
+    f.slip = o.slip ? d.slip : nullptr;
+    f.slip_accumulated = o.slip_accumulated ? &slip_sum_ : nullptr;
+    f.dissipation_density = o.dissipation_density ? &work_density_ : nullptr;
+    return f;
   }
 
   // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
   void append_channels(const StepData& d, std::vector<double>& row) const {
     const ContactState& state = *d.state;
     const auto& hertz = scene_.contact.hertz;
-    const double P = hertz ? d.target.side[side_normal] : grid_.P.sum();
+    const double P = hertz || scene_.history.varying_load ? d.target.side[side_normal] : grid_.P.sum();
     row.insert(row.end(), {state.Fx, state.Fy, P});
     if (hertz) row.push_back(hertz_spheres(scene_.body1, scene_.body2, hertz->R1, hertz->R2, P).a);
   }
@@ -318,6 +332,7 @@ class StepRecorder {
   Eigen::VectorXd traction_;
   const Eigen::VectorXd traction_area_;      // m², what each element's force is divided by
   Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
+  Eigen::VectorXd pressure_;                 // Pa, of a profile contact whose pressure changes
   double max_twist_ = 0.0, dissipation_ = 0.0;
   std::size_t steps_ = 0;
 };
@@ -392,20 +407,28 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const ContactGrid& grid = sim.grid();
   const std::vector<Column> columns = series_columns(
       static_cast<int>(grid.region_area.size()), scene.history.control, history_has_times(scene.history),
-      scene.contact.hertz.has_value(), sim.profile() != nullptr);
+      scene.contact.hertz.has_value(), sim.profile() != nullptr, scene.wear.has_value());
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
   const OutputConfig& o = scene.output;
-  const FieldsRequest fields{o.traction,           o.state, o.compression, o.slip, o.slip_accumulated,
-                             o.dissipation_density};
+  // A pressure that changes (a profile contact under a varying load or wear) is a field per step.
+  const bool pressure_steps = o.pressure && sim.profile() && scene.history.varying_load;
+  const FieldsRequest fields{o.traction,
+                             o.state,
+                             o.compression,
+                             o.slip,
+                             o.slip_accumulated,
+                             o.dissipation_density,
+                             o.wear_depth && scene.wear,
+                             pressure_steps};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
         write_number_attributes(*rec, sim);
         // The load is constant: the pressure is one field for the whole run.
-        if (scene.output.pressure)
+        if (scene.output.pressure && !pressure_steps)
           rec->write_dataset("fields", "pressure", {grid.pressure.data(), grid.pressure.data() + grid.size()},
                              "Pa");
         int record = 0;

@@ -16,78 +16,17 @@
 #include "torslip/history/history.hpp"
 #include "torslip/input/solver_choice.hpp"
 #include "torslip/normal/profile_contact.hpp"
+#include "torslip/normal/profile_load.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/run/scene_checks.hpp"
 #include "torslip/solvers/axisym.hpp"
 #include "torslip/solvers/factories.hpp"
 #include "torslip/solvers/problem.hpp"
+#include "torslip/wear/wear.hpp"
 
 namespace torslip {
 
 namespace {
-
-bool finite_state(const ContactState& s) {
-  return s.F.allFinite() && s.s.allFinite() && std::isfinite(s.motion.twist) && std::isfinite(s.motion.dx) &&
-         std::isfinite(s.motion.dy);
-}
-
-// The solve of one recorded step, split in halves (recursively, at most max_bisections deep)
-// where a solve does not reach the tolerance.
-struct StepOutcome {
-  bool converged = true;
-  std::string why;
-  int iterations = 0, substeps = 0, linear_iterations = 0;
-  double residual = 0.0, dissipation = 0.0;
-  RigidMotion increment;
-  Eigen::VectorXd slip, work;  // 2N, N: summed over the substeps
-};
-
-// The substep's slip and frictional work, per element, into the step's sums.
-void add_slip(const ContactState& s, StepOutcome& out) {
-  if (s.s.size() != out.slip.size() || s.F.size() != out.slip.size()) return;
-  out.slip += s.s;
-  for (Eigen::Index k = 0; k < out.work.size(); ++k)
-    out.work[k] += s.F.segment<2>(2 * k).dot(s.s.segment<2>(2 * k));
-}
-
-// The target halfway between two (every channel at its mean).
-StepTarget halfway(const StepTarget& a, const StepTarget& b) {
-  StepTarget m = b;
-  m.value = 0.5 * (a.value + b.value);
-  m.x = 0.5 * (a.x + b.x);
-  m.y = 0.5 * (a.y + b.y);
-  return m;
-}
-
-void solve_split(StepSolver& solver, const ContactState& from, const StepTarget& from_target,
-                 const StepTarget& to_target, int depth, int max_depth, ContactState& to, StepOutcome& out) {
-  ContactState trial;
-  const StepReport rep = solver.solve(from, to_target, trial);
-  out.iterations += rep.iterations;
-  out.linear_iterations += rep.linear_iterations;
-  if (rep.converged && finite_state(trial)) {
-    add_slip(trial, out);
-    to = std::move(trial);
-    out.substeps += 1;
-    out.residual = rep.residual;
-    out.dissipation += rep.dissipation;
-    out.increment.twist += rep.increment.twist;
-    out.increment.dx += rep.increment.dx;
-    out.increment.dy += rep.increment.dy;
-    return;
-  }
-  if (depth >= max_depth) {
-    out.converged = false;
-    out.why = rep.why.empty() ? "non-finite state" : rep.why;
-    out.residual = rep.residual;
-    return;
-  }
-  const StepTarget mid = halfway(from_target, to_target);
-  ContactState half;
-  solve_split(solver, from, from_target, mid, depth + 1, max_depth, half, out);
-  if (!out.converged) return;
-  solve_split(solver, half, mid, to_target, depth + 1, max_depth, to, out);
-}
 
 // The operator `solver.operator` asks for; auto weighs the cost per load step (automatic_operator).
 OperatorKind operator_kind(const SolverConfig& solver, int elements) {
@@ -109,16 +48,17 @@ void check_dense_memory(const SceneConfig& scene, int elements) {
   if (!shortfall.empty()) throw InputError(scene.grid.mark, "grid", shortfall);
 }
 
+// The normal load before the first step.
+double first_load(const SceneConfig& scene) {
+  return scene.contact.hertz ? scene.contact.hertz->P : scene.contact.profile->P;
+}
+
 // The side channels before the first step: no tangential load, P at the contact's load.
 std::array<double, n_sides> initial_channels(const SceneConfig& scene) {
   std::array<double, n_sides> start{};
   if (scene.contact.hertz) start[side_normal] = scene.contact.hertz->P;
+  if (scene.contact.profile) start[side_normal] = scene.contact.profile->P;
   return start;
-}
-
-// The step problem's target for a history target.
-StepTarget step_target(const HistoryConfig& h, const Target& t) {
-  return {h.control, t.value, h.x, h.y, t.side[side_x], t.side[side_y]};
 }
 
 }  // namespace
@@ -165,9 +105,8 @@ void Simulation::set_up_rings(const Compliance& compliance) {
 
 // The 2D grid, its influence operator and the contact problem on them.
 void Simulation::set_up_grid(const Compliance& compliance) {
-  if (scene_.contact.profile) {  // the contact and its pressure from the normal solve (constant P)
-    profile_ = std::make_unique<ProfileContact>(profile_contact(scene_));
-    grid_ = profile_->grid;
+  if (scene_.contact.profile) {
+    set_up_profile();
   } else {
     // A normal load that changes: the grid covers the largest contact of the whole history.
     SceneConfig largest = scene_;
@@ -185,7 +124,10 @@ void Simulation::set_up_grid(const Compliance& compliance) {
   }
   operator_name_ = A_->dense() ? "dense" : "fft";
   problem_ = std::make_unique<ContactProblem>(grid_, *A_);
-  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
+  if (scene_.contact.profile && scene_.history.varying_load)
+    normal_ = std::make_unique<ProfileNormal>(*profile_, *scene_.contact.profile, grid_);
+  if (scene_.history.varying_load) set_normal_load(first_load(scene_));
+  if (scene_.wear) set_up_wear();
   max_moment_ = problem_->max_moment;
   gross_slip_centre_ = problem_->gross_slip_centre;
   // A scene whose numbers overflow (a load of 1e300 N, a modulus of 1e-308 Pa) cannot be solved:
@@ -197,9 +139,48 @@ void Simulation::set_up_grid(const Compliance& compliance) {
         "stiffness are not finite numbers (non-finite: the load, moduli or sizes overflow double precision)");
 }
 
+// The contact and its pressure from the normal solve. Where the load changes, the grid holds the
+// contact at the largest load; where the surfaces wear, every cell of the window that has a gap.
+void Simulation::set_up_profile() {
+  SceneConfig largest = scene_;
+  if (scene_.history.varying_load)
+    for (const Target& t : targets_)
+      largest.contact.profile->P = std::max(largest.contact.profile->P, t.side[side_normal]);
+  profile_ = std::make_unique<ProfileContact>(profile_contact(largest));
+  grid_ = scene_.wear
+              ? window_grid(profile_->lattice, initial_gap(*scene_.contact.profile, profile_->lattice),
+                            profile_->normal, scene_.friction.value_or(0.0))
+              : profile_->grid;
+}
+
+// The wear model on the grid and its cycle segment, expanded once by the constructor.
+void Simulation::set_up_wear() {
+  wear_ = std::make_unique<WearModel>(*scene_.wear, grid_, normal_->solution().approach);
+  for (std::size_t s = 0; s < scene_.history.segments.size(); ++s)
+    if (scene_.history.segments[s].kind == SegmentConfig::Kind::cycle) {
+      cycle_segment_ = static_cast<int>(s);
+      cycles_total_ = scene_.wear->cycles > 0 ? scene_.wear->cycles : scene_.history.segments[s].cycles;
+    }
+}
+
+void Simulation::restart() {
+  state_ = ContactState::unloaded(grid_.size());
+  dissipation_ = 0.0;
+  cycles_done_ = 0;
+  if (wear_) set_up_wear();
+  if (scene_.history.varying_load) set_normal_load(first_load(scene_));
+}
+
 void Simulation::set_normal_load(double P) {
   Eigen::VectorXd force;
-  hertz_element_loads(scene_, grid_, P, load_area_, force);
+  if (normal_) {
+    normal_->solve(P, wear_ ? wear_->depth() : Eigen::VectorXd::Zero(grid_.size()));
+    force = normal_->force();
+    load_area_ = normal_->area();
+    profile_->normal = normal_->solution();
+  } else {
+    hertz_element_loads(scene_, grid_, P, load_area_, force);
+  }
   problem_->set_normal_forces(force);
   load_ = P;
   max_moment_ = problem_->max_moment;
@@ -255,126 +236,6 @@ bool Simulation::beyond_limit_surface(std::size_t step, const StepTarget& t, std
     << state_.M << " N*m)";
   message = m.str();
   return true;
-}
-
-RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
-                          const std::function<bool()>& interrupted, std::string& message) {
-  using clock = std::chrono::steady_clock;
-  const Control control = scene_.history.control;
-  state_ = ContactState::unloaded(grid_.size());
-  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
-  double dissipation = 0.0;
-  StepTarget reached = step_target(scene_.history, Target{});
-  for (std::size_t i = 0; i < targets_.size(); ++i) {
-    if (interrupted && interrupted()) {
-      message = "interrupted before step " + std::to_string(i);
-      return RunStatus::interrupted;
-    }
-    const Target& tg = targets_[i];
-    // The step is solved with the friction bounds of its end load.
-    if (scene_.history.varying_load && tg.side[side_normal] != load_) set_normal_load(tg.side[side_normal]);
-    if (control == Control::moment && std::abs(tg.value) >= max_moment_) {
-      std::ostringstream m;
-      m << std::setprecision(6) << "gross slip at step " << i << ": the target moment " << tg.value
-        << " N*m is beyond the largest moment the contact can carry, " << max_moment_
-        << " N*m (centre of gross slip (" << gross_slip_centre_.x() << ", " << gross_slip_centre_.y()
-        << ") m); the moment reached is " << state_.M << " N*m";
-      message = m.str();
-      return RunStatus::gross_slip;
-    }
-    const StepTarget target = step_target(scene_.history, tg);
-    if (beyond_limit_surface(i, target, message)) return RunStatus::gross_slip;
-    const auto t0 = clock::now();
-    ContactState next;
-    StepOutcome out;
-    out.slip = Eigen::VectorXd::Zero(2 * grid_.size());
-    out.work = Eigen::VectorXd::Zero(grid_.size());
-    solve_split(*solver_, state_, reached, target, 0, scene_.solver.max_bisections, next, out);
-    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    if (!out.converged) {
-      std::ostringstream m;
-      m << "solver failed at step " << i << " (segment " << tg.segment << ", target " << tg.value
-        << (control == Control::moment ? " N*m" : " rad") << "), after splitting it "
-        << scene_.solver.max_bisections << " times: " << out.why;
-      message = m.str();
-      return RunStatus::solver_failed;
-    }
-    state_ = std::move(next);
-    reached = target;
-    dissipation += out.dissipation;
-    StepData d;
-    d.index = i;
-    d.target = tg;
-    d.state = &state_;
-    d.increment = out.increment;
-    d.iterations = out.iterations;
-    d.linear_iterations = out.linear_iterations;
-    d.substeps = out.substeps;
-    d.residual = out.residual;
-    d.dissipation = dissipation;
-    d.wall_time = wall;
-    d.slip = &out.slip;
-    d.work = &out.work;
-    if (scene_.history.varying_load) d.contact_area = &load_area_;
-    if (on_step) on_step(d);
-  }
-  return RunStatus::done;
-}
-
-}  // namespace torslip
-
-namespace torslip {
-
-void Simulation::reset() {
-  state_ = ContactState::unloaded(grid_.size());
-  driven_value_ = driven_dissipation_ = 0.0;
-  driven_steps_ = 0;
-}
-
-DrivenStep Simulation::step(const Target& target) {
-  using clock = std::chrono::steady_clock;
-  const Control control = scene_.history.control;
-  DrivenStep out;
-  // As in run(): a moment the contact cannot carry has no equilibrium to solve for.
-  if (control == Control::moment && std::abs(target.value) >= max_moment_) {
-    std::ostringstream m;
-    m << std::setprecision(6) << "gross slip at step " << driven_steps_ << ": the target moment "
-      << target.value << " N*m is beyond the largest moment the contact can carry, " << max_moment_ << " N*m";
-    out.status = RunStatus::gross_slip;
-    out.message = m.str();
-    return out;
-  }
-  const auto t0 = clock::now();
-  ContactState next;
-  StepOutcome o;
-  // The other channels' split halves run from their end values (a caller's step is one target).
-  Target from = target;
-  from.value = driven_value_;
-  if (scene_.history.varying_load && target.side[side_normal] != load_)
-    set_normal_load(target.side[side_normal]);
-  solve_split(*solver_, state_, step_target(scene_.history, from), step_target(scene_.history, target), 0,
-              scene_.solver.max_bisections, next, o);
-  if (!o.converged) {
-    out.status = RunStatus::solver_failed;
-    out.message = "solver failed at step " + std::to_string(driven_steps_) + ", after splitting it " +
-                  std::to_string(scene_.solver.max_bisections) + " times: " + o.why;
-    return out;
-  }
-  state_ = std::move(next);
-  driven_value_ = target.value;
-  driven_dissipation_ += o.dissipation;
-  StepData& d = out.data;
-  d.index = driven_steps_++;
-  d.target = target;
-  d.state = &state_;
-  d.increment = o.increment;
-  d.iterations = o.iterations;
-  d.linear_iterations = o.linear_iterations;
-  d.substeps = o.substeps;
-  d.residual = o.residual;
-  d.dissipation = driven_dissipation_;
-  d.wall_time = std::chrono::duration<double>(clock::now() - t0).count();
-  return out;
 }
 
 }  // namespace torslip

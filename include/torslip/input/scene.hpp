@@ -150,8 +150,9 @@ struct HistoryConfig {
   // Whether the history gives an x or y channel a value other than 0, or controls one by displacement: such a
   // history needs the 2D grid (the ring path and the seed paper's solvers carry the moment alone).
   bool tangential = false;
-  // Whether the normal load P changes during the history (contact.hertz only): the 2D grid then
-  // covers the largest contact of the whole history.
+  // Whether the normal pressure changes during the history: the load P changes (contact.hertz or
+  // contact.profile), or a profile contact wears (the scene's `wear`). The 2D grid then covers
+  // every element that can come into contact during the history.
   bool varying_load = false;
   std::vector<SegmentConfig> segments;
   Mark mark;
@@ -195,11 +196,28 @@ struct OutputConfig {
   bool slip = false;                 // /fields/slip, the step's slip increment per element
   bool slip_accumulated = false;     // /fields/slip_accumulated, Σ |slip increment|
   bool dissipation_density = false;  // /fields/dissipation_density, Σ F·slip / element area
-  bool pressure = false;             // /fields/pressure, once (the load is constant; not in any_field)
+  bool pressure = false;             // /fields/pressure: once, or per step where the pressure changes
+  bool wear_depth = false;           // /fields/wear_depth, per step (a scene with `wear`)
   bool any_field() const { return traction || state || slip || slip_accumulated || dissipation_density; }
   int compression = default_compression;  // deflate level 1-9 of the /fields datasets; 0: none
   Mark file_mark, csv_mark, fields_mark;  // where `file`, `csv` and `fields` are written in the scene
 };
+
+// Fretting wear of a profile contact (docs/SCENE.md, "wear"): the worn depth of each element
+// per step, by Archard's law (k p |Δs|) or the dissipated-energy law (α F·Δs / area), is added to
+// the gap; the history's `cycle` segment runs `cycles` cycles, jumped over ΔN at a time.
+struct WearConfig {
+  enum class Law { archard, energy } law = Law::archard;
+  double coefficient = 0.0;     // archard: k, 1/Pa; energy: α, m³/J
+  double share1 = 0.5;          // fraction of the worn depth on body 1 (body 2 has 1 − share1)
+  long long cycles = 0;         // cycles of the cycle segment in all; 0: the segment's own count
+  double max_depth_step = 0.0;  // largest depth change of an element in one jump, m; 0: default
+  long long max_jump = 0;       // largest number of cycles in one jump; 0: no limit
+  Mark mark, coefficient_mark;
+};
+
+// max_depth_step when left out: this fraction of the elastic approach at the first normal solve.
+inline constexpr double default_depth_step_fraction = 0.02;
 
 struct SceneConfig {
   std::string path;  // the scene file as given (for messages and to resolve relative paths)
@@ -212,6 +230,7 @@ struct SceneConfig {
   HistoryConfig history;
   SolverConfig solver;
   OutputConfig output;
+  std::optional<WearConfig> wear;
 };
 
 // The solver-choice policy (resolved_method) is in torslip/input/solver_choice.hpp.

@@ -78,6 +78,9 @@ struct NormalSolution {
 struct NormalOptions {
   double tolerance = 1e-10;  // on NormalResidual::max()
   int max_iterations = 0;    // 0: 20 + 10 sqrt(cells)
+  // A pressure per cell to start from (scaled to P), e.g. the last solve's; null: P spread over
+  // the cells of smallest initial gap.
+  const Eigen::VectorXd* start = nullptr;
 };
 
 // Polonsky and Keer's (1999) constrained conjugate gradients, the load prescribed: CG on the

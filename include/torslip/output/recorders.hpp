@@ -25,7 +25,11 @@ struct FieldsRequest {
   bool slip = false;                 // /fields/slip: steps × elements × 2, m
   bool slip_accumulated = false;     // /fields/slip_accumulated: steps × elements, m
   bool dissipation_density = false;  // /fields/dissipation_density: steps × elements, J/m²
-  bool any() const { return traction || state || slip || slip_accumulated || dissipation_density; }
+  bool wear_depth = false;           // /fields/wear_depth: steps × elements, m
+  bool pressure = false;             // /fields/pressure: steps × elements, Pa (a pressure that changes)
+  bool any() const {
+    return traction || state || slip || slip_accumulated || dissipation_density || wear_depth || pressure;
+  }
 };
 
 // HDF5: /series/<column> (extendible 1-D), /grid/{x,y,area,pressure,friction,region},
@@ -36,6 +40,8 @@ struct SlipFields {
   const Eigen::VectorXd* slip = nullptr;                 // 2N, m, interleaved (x, y)
   const Eigen::VectorXd* slip_accumulated = nullptr;     // N, m
   const Eigen::VectorXd* dissipation_density = nullptr;  // N, J/m²
+  const Eigen::VectorXd* wear_depth = nullptr;           // N, m
+  const Eigen::VectorXd* pressure = nullptr;             // N, Pa
 };
 
 class Hdf5Recorder {

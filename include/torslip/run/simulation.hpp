@@ -16,6 +16,9 @@ namespace torslip {
 struct Rings;
 struct RingProblem;
 struct ProfileContact;
+class ProfileNormal;
+class WearModel;
+struct StepSums;  // a step's solve, summed over its substeps (src/run/simulation_steps.cpp)
 
 // How a run ended. Set-up failures are exceptions (InputError, SolverError) instead; the program
 // maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
@@ -58,6 +61,12 @@ struct StepData {
   // N: each element's area inside the contact at the step's normal load (m²), where the load
   // changes during the history; null: the grid's areas.
   const Eigen::VectorXd* contact_area = nullptr;
+  // N: each element's normal force (N) where the pressure changes during the history; null: grid.P.
+  const Eigen::VectorXd* normal_force = nullptr;
+  // A scene with wear: the model (worn depth per element), the cycles of the cycle segment
+  // reached (those jumped over counted), and the cycles the step's jump stands for (0: none).
+  const WearModel* wear = nullptr;
+  long long cycle = 0, jump = 0;
 };
 
 // One step driven by the caller (Simulation::step): how it ended and, when done, its data.
@@ -131,9 +140,36 @@ class Simulation {
   ContactState state_;
   double setup_time_ = 0.0;
   std::string operator_name_;
-  // step(): the last target reached, the dissipation so far and the steps taken.
-  double driven_value_ = 0.0, driven_dissipation_ = 0.0;
+  // step(): the last target reached and the steps taken; both: the dissipation so far, J.
+  double driven_value_ = 0.0, dissipation_ = 0.0;
   std::size_t driven_steps_ = 0;
+  // A profile contact whose pressure changes (load or wear): its normal problem, solved again.
+  std::unique_ptr<ProfileNormal> normal_;
+  std::unique_ptr<WearModel> wear_;
+  // Wear's cycle segment (index into the history's segments), its cycles in all and reached, the
+  // dissipation at the stepped cycle's start, and whether wear was applied within that cycle.
+  int cycle_segment_ = -1;
+  long long cycles_total_ = 0, cycles_done_ = 0;
+  double cycle_start_dissipation_ = 0.0;
+  bool cycle_cut_ = false;
+  Eigen::VectorXd step_slip_, step_work_;  // the last step's, for StepData
+
+  void set_up_profile();
+  void set_up_wear();
+  // Back to the unloaded state with no wear, the normal problem at the first load.
+  void restart();
+  // The step body of run() and step(): the normal load of `tg`, the step from `from` to `to`
+  // solved from state_ (split where it fails or would wear deeper than the depth step), its wear
+  // added. Fills d but for its index; false with `why` on failure.
+  bool solve_target(const Target& tg, const StepTarget& from, const StepTarget& to, bool in_cycle,
+                    StepData& d, std::string& why);
+  bool advance(const StepTarget& from, const StepTarget& to, int depth, StepSums& total, std::string& why);
+  // The pending wear times `cycles` into the gap, and the normal problem solved again.
+  void apply_wear(long long cycles, bool jump);
+  // run()'s step i: checks, solve, the jump after a cycle's last step, the record.
+  RunStatus run_target(std::size_t i, std::size_t index, bool cycle_end, StepTarget& reached,
+                       const std::function<void(const StepData&)>& on_step,
+                       const std::function<bool()>& interrupted, std::string& message);
 
   // The set-up's steps, in the order the constructor takes them.
   void set_up_rings(const Compliance& compliance);

@@ -1,0 +1,50 @@
+// The wear laws and the jump control (torslip/wear/wear.hpp).
+#include "torslip/wear/wear.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace torslip {
+
+WearModel::WearModel(const WearConfig& config, const ContactGrid& grid, double approach)
+    : config_(config),
+      area_(Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)),
+      depth_(Eigen::VectorXd::Zero(grid.size())),
+      pending_(Eigen::VectorXd::Zero(grid.size())),
+      depth_step_(config.max_depth_step > 0.0 ? config.max_depth_step
+                                              : default_depth_step_fraction * std::abs(approach)) {}
+
+Eigen::VectorXd WearModel::step_depth(const Eigen::VectorXd& slip, const Eigen::VectorXd& work,
+                                      const Eigen::VectorXd& normal_force) const {
+  const Eigen::Index n = area_.size();
+  Eigen::VectorXd d(n);
+  const double c = config_.coefficient;
+  for (Eigen::Index k = 0; k < n; ++k)
+    d[k] = config_.law == WearConfig::Law::archard
+               ? c * normal_force[k] / area_[k] * slip.segment<2>(2 * k).norm()
+               // Energy: the volume is α times the work exactly (no clamping of rounding).
+               : c * work[k] / area_[k];
+  return d;
+}
+
+long long WearModel::jump_size(long long remaining) const {
+  const double rate = pending_max();
+  long long n = remaining;
+  if (rate > 0.0) {
+    const double fit = std::floor(depth_step_ / rate);
+    if (fit < static_cast<double>(n)) n = static_cast<long long>(fit);
+  }
+  if (last_jump_ > 0 && last_jump_ <= std::numeric_limits<long long>::max() / 2)
+    n = std::min(n, 2 * last_jump_);
+  if (config_.max_jump > 0) n = std::min(n, config_.max_jump);
+  return std::max(1LL, std::min(n, remaining));
+}
+
+void WearModel::apply(long long cycles, bool jump) {
+  depth_ += static_cast<double>(cycles) * pending_;
+  pending_.setZero();
+  if (jump) last_jump_ = cycles;
+}
+
+}  // namespace torslip
