@@ -15,6 +15,7 @@
 
 #include "bench.hpp"
 #include "bench/accuracy.hpp"
+#include "bench/wear.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
@@ -47,6 +48,7 @@ struct BenchCommand {
   bool no_cycle = false;
   bool normal = false;
   bool accuracy = false;
+  bool wear = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
 };
@@ -96,6 +98,8 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->delimiter(',')
       ->capture_default_str();
   c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
+  c.app->add_flag("--wear", c.wear,
+                  "only fretting wear: 10^5 cycles of partial-slip torsion, 64 elements across");
 }
 
 struct CyclesCommand {
@@ -166,6 +170,7 @@ int bench_command(const BenchCommand& c) {
     torslip::bench::accuracy_section(c.accuracy_grids, c.accuracy_csv, report);
     return 0;
   }
+  if (c.wear) return torslip::bench::wear_section(64, 100000, report);
   if (c.normal) {
     std::vector<int> sizes = {1000, 10000, 100000, 1000000};
     std::erase_if(sizes, [&](int n) { return n > c.step_max; });

@@ -18,6 +18,9 @@ For every run file the following PNGs are written beside it (or into --out), nam
   stick_fraction      stick area fraction against step, every region          (+ (c/a)^2)
   fretting_loop       tangential force Fx against displacement dx (where Fx is applied)
   slip_maps           accumulated slip and dissipation density after the last step (where recorded)
+  wear_scar           a wearing scene's worn depth map and its profile through the centre at several cycles
+  wear_pressure       its pressure profile through the centre at several cycle counts
+  wear_volume         its worn volume against the dissipated energy (+ alpha x dissipation, energy law)
 
 References (thin black dashed lines) are read from the file's /reference group, which torslip writes
 when the scene is a single circle with Hertz or uniform pressure (docs/OUTPUT.md): Hertz contact
@@ -53,6 +56,7 @@ from torslip_plots.accuracy import plot_accuracy  # noqa: E402
 from torslip_plots.series import (plot_centre, plot_dissipation, plot_moment_twist,  # noqa: E402
                                   plot_stick_fraction)
 from torslip_plots.study import plot_study  # noqa: E402
+from torslip_plots.wear import plot_wear_pressure, plot_wear_scar, plot_wear_volume  # noqa: E402
 
 
 def chosen_rows(run, steps):
@@ -83,6 +87,8 @@ def plot_run(path, steps, outdir):
         note(f"{run.stem}: rings, no stick/slip or traction maps (traction_radius draws the rings' fields)")
     written += [plot_traction_radius(run, outdir), plot_dissipation(run, outdir), plot_stick_fraction(run, outdir)]
     written += [plot_fretting_loop(run, outdir)] + ([] if run.rings else [plot_slip_maps(run, outdir)])
+    if "wear_volume" in run.series:
+        written += [plot_wear_scar(run, outdir), plot_wear_pressure(run, outdir), plot_wear_volume(run, outdir)]
     return [w for w in written if w]
 
 

@@ -200,6 +200,7 @@ def plot_pressure(run, outdir):
     if run.rings or not run.h or ("pressure" not in run.fields and "approach" not in run.series):
         return None
     p = np.asarray(run.fields.get("pressure", run.grid["pressure"])) * 1e-6
+    p = p[-1] if p.ndim == 2 else p  # a pressure that changes: the last step's
     fig, ax = plt.subplots(figsize=(FIGSIZE[0], FIGSIZE[0] * min(max(map_aspect(run), 0.25), 1.2) + 1.2))
     pc = PolyCollection(squares(run), array=p, cmap="viridis", edgecolors="none")
     pc.set_clim(0, max(float(p.max()), 1e-30))

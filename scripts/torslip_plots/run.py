@@ -84,6 +84,8 @@ class Run:
         self.control = (_attr(attrs, "control") or "").strip().lower() or "moment"
         self.solver = _attr(attrs, "solver", "")
         self.max_moment = number(_attr(attrs, "max_moment"))
+        self.wear_law = _attr(attrs, "wear_law")                # a scene with wear (docs/OUTPUT.md, "Wear")
+        self.wear_coefficient = number(_attr(attrs, "wear_coefficient"))
         self.status = _attr(attrs, "status", "") or ""    # how the run ended; "" in older files
         self.rings = "r_inner" in self.grid                # the ring path: no 2D map to draw
         title = _attr(attrs, "title")

@@ -44,7 +44,8 @@ double shape_height(const BodyShapeConfig& b, double x, double y) {
     }
     case Kind::flat:
       return 0.0;
-    case Kind::punch:
+    case Kind::punch:  // an annular punch has no surface inside its inner radius
+      if (std::hypot(x, y) < b.inner_radius) return std::numeric_limits<double>::infinity();
       return rounded_edge(std::hypot(x, y) - b.radius, b.edge_radius);
     case Kind::cone:
       return std::hypot(x, y) * std::tan(b.angle);

@@ -42,9 +42,12 @@ void read_shape(const Reader& r, const Node& n, const std::string& path, Kind ki
       Map(r, n, path, {});
       break;
     case Kind::punch: {
-      const Map m(r, n, path, {"radius", "edge_radius"});
+      const Map m(r, n, path, {"radius", "edge_radius", "inner_radius"});
       s.radius = m.positive("radius");
       s.edge_radius = non_negative(r, m, "edge_radius", 0.0);
+      s.inner_radius = non_negative(r, m, "inner_radius", 0.0);
+      if (!(s.inner_radius < s.radius))
+        r.fail(m.require("inner_radius"), m.path("inner_radius"), "must be below the punch's radius");
       break;
     }
     case Kind::cone: {

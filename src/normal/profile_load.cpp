@@ -50,11 +50,17 @@ void ProfileNormal::solve(double P, const Eigen::VectorXd& worn) {
       << " iterations (residual " << s.residual.max() << ")";
     throw SolverError(m.str());
   }
-  for (Eigen::Index c = 0; c < s.pressure.size(); ++c)
-    if (s.pressure[c] > 0.0 && !on_grid_[c])
-      throw SolverError(
-          "the contact grew beyond the elements the tangential grid was given (at P = " + std::to_string(P) +
-          " N); give contact.profile a larger window (a contact that wears covers the window's cells)");
+  const WindowLattice& L = K_.lattice();
+  for (Eigen::Index c = 0; c < s.pressure.size(); ++c) {
+    if (!(s.pressure[c] > 0.0)) continue;
+    const long long ix = c % L.nx, iy = c / L.nx;
+    if (!on_grid_[c] || ix == 0 || iy == 0 || ix == L.nx - 1 || iy == L.ny - 1) {
+      std::ostringstream m;
+      m << "at P = " << P << " N the contact grew to the edge of the window (or beyond the elements "
+        << "the tangential grid covers): give contact.profile a larger window";
+      throw SolverError(m.str());
+    }
+  }
   const double h2 = K_.lattice().h * K_.lattice().h;
   for (std::size_t k = 0; k < cell_.size(); ++k) {
     force_[k] = s.pressure[cell_[k]] * h2;

@@ -67,6 +67,7 @@ struct BodyShapeConfig {
   double angle = 0.0;         // ellipsoid: rad from x; cone: between its surface and the plane, rad
   double radius = 0.0;        // punch: radius of the flat end, m
   double edge_radius = 0.0;   // punch: radius of its rounded edge, m (0: sharp)
+  double inner_radius = 0.0;  // punch: an annular punch's inner radius, m (0: a full disc)
   double length = 0.0;        // cylinder: length of its straight part along x, m
   double crown_radius = 0.0;  // cylinder: radius of its crowned ends beyond it, m (0: sharp ends)
   std::optional<HeightMapConfig> height_map;

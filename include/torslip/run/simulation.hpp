@@ -91,6 +91,8 @@ class Simulation {
   const ContactProblem* problem() const { return problem_.get(); }
   // A profile contact's window, lattice and normal solution; nullptr for the other contacts.
   const ProfileContact* profile() const { return profile_.get(); }
+  // The wear model of a scene with `wear` (worn depth per element); nullptr otherwise.
+  const WearModel* wear() const { return wear_.get(); }
   // The rings' problem; nullptr on the 2D grid.
   const RingProblem* rings() const { return ring_problem_.get(); }
   Method method() const { return method_; }  // as resolved: never Method::automatic

@@ -1,0 +1,17 @@
+title: Ten million cycles of torsional fretting in partial slip (cycle jumping)
+bodies:
+  - {E: 210.0e9, nu: 0.3}
+  - {E: 210.0e9, nu: 0.3}
+friction: 0.5
+contact:
+  profile:
+    body1: {sphere: {R: 0.0127}}
+    body2: {flat: {}}
+    P: 500.0
+grid: {n: 16}
+history:
+  control: moment
+  segments:
+    - cycle: {amplitude: 0.035, cycles: 1, steps_per_cycle: 4}
+wear: {law: archard, coefficient: 1.0e-13, cycles: 10000000}
+solver: {method: cone, tolerance: 1.0e-9}

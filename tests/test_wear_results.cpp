@@ -1,0 +1,109 @@
+// Fretting wear in gross slip, against the states that uniform wear reaches: a flat annular punch
+// rotated on a flat under Archard's law carries p r = P / (2π (b2 − b1)) (clutch theory), and a
+// flat punch slid to and fro wears to a uniform depth increment per cycle once run in. The
+// errors shrink with the element side.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "fixtures.hpp"
+#include "wear_runner.hpp"
+
+using namespace torslip;
+using namespace torslip::testing;
+
+namespace {
+
+// A steel punch (outer radius 1 mm, inner `inner` m) on a steel flat at 200 N, `n` cells across a
+// 2.4 mm window, under `history`.
+SceneConfig punch_scene(int n, double inner, const std::string& history, const std::string& wear) {
+  std::ostringstream t;
+  t.precision(17);
+  t << "bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - {E: 210.0e9, nu: 0.3}\nfriction: 0.5\n"
+    << "contact:\n  profile:\n    body1: {punch: {radius: 1.0e-3, inner_radius: " << inner << "}}\n"
+    << "    body2: {flat: {}}\n    P: 200.0\n    window: {size: [2.4e-3, 2.4e-3]}\n"
+    << "grid: {n: " << n << "}\n"
+    << history << "solver: {method: cone, tolerance: 1.0e-9}\n"
+    << wear;
+  return parse_scene(t.str(), "punch.yaml");
+}
+
+// The pressure of each element at the last cycle's end.
+Eigen::VectorXd pressure(const WearRun& run) {
+  const ContactGrid& g = run.sim->grid();
+  return run.cycle_ends().back()->force / (g.h * g.h);
+}
+
+}  // namespace
+
+// Rotation of an annular punch (b1 = 0.5 mm, b2 = 1 mm) in gross slip: every element slips by
+// r Δθ, so uniform wear needs p r uniform: p r = P / (2π (b2 − b1)). The RMS deviation of p r over
+// the elements whose cells lie inside the annulus is measured on two lattices.
+TEST(WearResults, AnnularPunchRotationReachesClutchPressure) {
+  const double b1 = 0.5e-3, b2 = 1.0e-3, P = 200.0;
+  const double exact = P / (2.0 * M_PI * (b2 - b1));
+  const std::string history =
+      "history:\n  control: twist\n  segments:\n"
+      "    - cycle: {amplitude: 0.02, cycles: 1, steps_per_cycle: 4, shape: triangle}\n";
+  double previous = INFINITY;
+  for (int n : {24, 36}) {
+    const auto run = run_wear(punch_scene(n, b1, history,
+                                          "wear: {law: archard, coefficient: 1.0e-13, cycles: 40000, "
+                                          "max_depth_step: 1.0e-7}\n"));
+    ASSERT_EQ(run->status, RunStatus::done) << run->message;
+    const ContactGrid& g = run->sim->grid();
+    const Eigen::VectorXd p = pressure(*run);
+    double sq = 0.0, initial_sq = 0.0;
+    int count = 0;
+    const Eigen::VectorXd p0 = run->rows.front().force.size() ? run->rows.front().force : g.P;
+    for (int k = 0; k < g.size(); ++k) {
+      const double r = std::hypot(g.x[k], g.y[k]);
+      if (r < b1 + 0.71 * g.h || r > b2 - 0.71 * g.h) continue;
+      sq += std::pow(p[k] * r / exact - 1.0, 2);
+      initial_sq += std::pow(g.P[k] / (g.h * g.h) * r / exact - 1.0, 2);
+      ++count;
+    }
+    const double rms = std::sqrt(sq / count), initial = std::sqrt(initial_sq / count);
+    std::printf("[wear] annular punch, %d across: p r deviation %.4f RMS (unworn %.4f), %d elements\n", n,
+                rms, initial, count);
+    EXPECT_LT(rms, 0.25 * initial) << "run in towards the clutch pressure";
+    EXPECT_LT(rms, 2.0 * g.h / (b2 - b1)) << "within the discretisation of the annulus";
+    EXPECT_LT(rms, previous);
+    previous = rms;
+  }
+}
+
+// A flat punch (radius 1 mm) slid to and fro through 40 µm in gross slip: once run in, every
+// element of the face wears by the same depth per cycle. The spread (RMS about the mean) of the
+// last jump's increment is measured on two lattices.
+TEST(WearResults, SlidingFlatPunchWearsUniformlyOnceRunIn) {
+  const std::string history =
+      "history:\n  control: {torsion: moment, x: displacement}\n  segments:\n"
+      "    - cycle: {amplitude: {dx: 4.0e-5}, cycles: 1, steps_per_cycle: 4, shape: triangle}\n";
+  double previous = INFINITY;
+  for (int n : {24, 36}) {
+    const auto run = run_wear(punch_scene(n, 0.0, history,
+                                          "wear: {law: archard, coefficient: 1.0e-13, cycles: 40000, "
+                                          "max_depth_step: 1.0e-7}\n"));
+    ASSERT_EQ(run->status, RunStatus::done) << run->message;
+    const auto ends = run->cycle_ends();
+    ASSERT_GE(ends.size(), 3u);
+    const Eigen::VectorXd inc = ends.back()->depth - ends[ends.size() - 2]->depth;
+    const ContactGrid& g = run->sim->grid();
+    double sum = 0.0, sq = 0.0;
+    int count = 0;
+    for (int k = 0; k < g.size(); ++k) {
+      if (std::hypot(g.x[k], g.y[k]) > 1.0e-3 - 0.71 * g.h) continue;
+      sum += inc[k], sq += inc[k] * inc[k], ++count;
+    }
+    const double mean = sum / count, spread = std::sqrt(std::max(0.0, sq / count - mean * mean)) / mean;
+    std::printf("[wear] sliding punch, %d across: depth increment spread %.4f of its mean, %d elements\n", n,
+                spread, count);
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LT(spread, 2.0 * g.h / 1.0e-3);
+    EXPECT_LT(spread, previous);
+    previous = spread;
+  }
+}
