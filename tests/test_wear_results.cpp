@@ -39,39 +39,41 @@ Eigen::VectorXd pressure(const WearRun& run) {
 }  // namespace
 
 // Rotation of an annular punch (b1 = 0.5 mm, b2 = 1 mm) in gross slip: every element slips by
-// r Δθ, so uniform wear needs p r uniform: p r = P / (2π (b2 − b1)). The RMS deviation of p r over
-// the elements whose cells lie inside the annulus is measured on two lattices.
+// r Δθ, so uniform wear needs p r uniform, p r = P / (2π (b2 − b1)) (clutch theory). On the lattice
+// the annulus is the cells whose centres lie in it, for which p_k r_k = C_h = P / Σ_k (h²/r_k);
+// C_h tends to the continuum's C as the staircase of the two circles, an area error of about
+// 2h/(b2 − b1), and the run-in pressure meets p_k r_k = C_h up to the elastic part of the slip
+// (the tangential deflection f p̄ b2/G against the slip θ b1 of a quarter cycle: about 3 %).
 TEST(WearResults, AnnularPunchRotationReachesClutchPressure) {
   const double b1 = 0.5e-3, b2 = 1.0e-3, P = 200.0;
-  const double exact = P / (2.0 * M_PI * (b2 - b1));
+  const double C = P / (2.0 * M_PI * (b2 - b1));
   const std::string history =
       "history:\n  control: twist\n  segments:\n"
       "    - cycle: {amplitude: 0.02, cycles: 1, steps_per_cycle: 4, shape: triangle}\n";
-  double previous = INFINITY;
-  for (int n : {24, 36}) {
+  for (int n : {24, 48}) {
     const auto run = run_wear(punch_scene(n, b1, history,
                                           "wear: {law: archard, coefficient: 1.0e-13, cycles: 40000, "
                                           "max_depth_step: 1.0e-7}\n"));
     ASSERT_EQ(run->status, RunStatus::done) << run->message;
     const ContactGrid& g = run->sim->grid();
     const Eigen::VectorXd p = pressure(*run);
+    double inverse_r = 0.0;
+    for (int k = 0; k < g.size(); ++k) inverse_r += g.h * g.h / std::hypot(g.x[k], g.y[k]);
+    const double C_h = P / inverse_r;
     double sq = 0.0, initial_sq = 0.0;
-    int count = 0;
-    const Eigen::VectorXd p0 = run->rows.front().force.size() ? run->rows.front().force : g.P;
     for (int k = 0; k < g.size(); ++k) {
       const double r = std::hypot(g.x[k], g.y[k]);
-      if (r < b1 + 0.71 * g.h || r > b2 - 0.71 * g.h) continue;
-      sq += std::pow(p[k] * r / exact - 1.0, 2);
-      initial_sq += std::pow(g.P[k] / (g.h * g.h) * r / exact - 1.0, 2);
-      ++count;
+      sq += std::pow(p[k] * r / C_h - 1.0, 2);
+      initial_sq += std::pow(g.P[k] / (g.h * g.h) * r / C_h - 1.0, 2);
     }
-    const double rms = std::sqrt(sq / count), initial = std::sqrt(initial_sq / count);
-    std::printf("[wear] annular punch, %d across: p r deviation %.4f RMS (unworn %.4f), %d elements\n", n,
-                rms, initial, count);
-    EXPECT_LT(rms, 0.25 * initial) << "run in towards the clutch pressure";
-    EXPECT_LT(rms, 2.0 * g.h / (b2 - b1)) << "within the discretisation of the annulus";
-    EXPECT_LT(rms, previous);
-    previous = rms;
+    const double rms = std::sqrt(sq / g.size()), initial = std::sqrt(initial_sq / g.size());
+    std::printf(
+        "[wear] annular punch, %d across: C_h/C - 1 = %+.4f; p r against C_h %.4f RMS (unworn %.4f), "
+        "%d elements\n",
+        n, C_h / C - 1.0, rms, initial, g.size());
+    EXPECT_LT(std::abs(C_h / C - 1.0), 2.0 * g.h / (b2 - b1));
+    EXPECT_LT(rms, 0.03) << "run in to the clutch pressure";
+    EXPECT_LT(rms, 0.1 * initial);
   }
 }
 

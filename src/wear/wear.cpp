@@ -35,16 +35,22 @@ long long WearModel::jump_size(long long remaining) const {
     const double fit = std::floor(depth_step_ / rate);
     if (fit < static_cast<double>(n)) n = static_cast<long long>(fit);
   }
-  if (last_jump_ > 0 && last_jump_ <= std::numeric_limits<long long>::max() / 2)
-    n = std::min(n, 2 * last_jump_);
+  if (last_jump_ > 0 && last_rate_.size() == pending_.size() && rate > 0.0) {
+    // Refined where the result changes: a cycle's wear that differs from the last jump's by more
+    // than jump_change_limit (the pressure it moved answers back) halves the jump; else it may double.
+    const double change = (pending_ - last_rate_).cwiseAbs().maxCoeff() / rate;
+    const long long grown =
+        last_jump_ <= std::numeric_limits<long long>::max() / 2 ? 2 * last_jump_ : last_jump_;
+    n = std::min(n, change > jump_change_limit ? std::max(1LL, last_jump_ / 2) : grown);
+  }
   if (config_.max_jump > 0) n = std::min(n, config_.max_jump);
   return std::max(1LL, std::min(n, remaining));
 }
 
 void WearModel::apply(long long cycles, bool jump) {
   depth_ += static_cast<double>(cycles) * pending_;
+  if (jump) last_jump_ = cycles, last_rate_ = pending_;
   pending_.setZero();
-  if (jump) last_jump_ = cycles;
 }
 
 }  // namespace torslip

@@ -10,6 +10,10 @@
 
 namespace torslip {
 
+// The largest change of a cycle's wear from the last jumped cycle's (relative to its largest
+// depth) under which the next jump may grow; above it the jump halves.
+inline constexpr double jump_change_limit = 0.1;
+
 class WearModel {
  public:
   // depth_step: max_depth_step of the scene, or default_depth_step_fraction × approach when it
@@ -25,8 +29,9 @@ class WearModel {
   double pending_max() const { return pending_.maxCoeff(); }
 
   // The cycles one cycle's pending wear stands for: as many as keep every element's change within
-  // the depth step, at most twice the last jump (so a change in the wear pattern is followed), at
-  // most max_jump and `remaining`, at least 1.
+  // the depth step; at most half the last jump where the cycle's wear differs from the last jumped
+  // cycle's by more than jump_change_limit of its largest value, else at most twice it; at most
+  // max_jump and `remaining`; at least 1.
   long long jump_size(long long remaining) const;
   // The pending wear, times `cycles`, into the worn depth; the pending sum starts again at zero.
   // jump: the cycles were jumped over (the next jump is then at most twice as long); false for
@@ -44,6 +49,7 @@ class WearModel {
   WearConfig config_;
   Eigen::VectorXd area_;  // each element's square, m²
   Eigen::VectorXd depth_, pending_;
+  Eigen::VectorXd last_rate_;  // the wear of the last jumped cycle, per element
   double depth_step_ = 0.0;
   long long last_jump_ = 0;  // 0 before the first jump
 };
