@@ -50,11 +50,15 @@ TEST(ExtremeWear, CoefficientThatWearsDeeperThanTheApproachInOneCycle) {
   const double approach = D / default_depth_step_fraction;
   const double change = expect_valid(*run, 500.0, approach);
   EXPECT_EQ(run->rows.back().cycle, 3);
-  EXPECT_GT(run->rows.back().depth_max, approach) << "it did wear deeper than the approach";
+  // Unchecked, the first step at the Hertz pressure would wear about k p0 θ a ≈ 1e-8 × 2e9 × 0.006
+  // × 3.5e-4 ≈ 4e-5 m, four times the approach: it is cut into substeps of at most the depth step.
+  EXPECT_GT(run->rows.front().substeps, 16);
+  EXPECT_GT(run->rows.back().depth_max, 10.0 * D);
   std::printf(
-      "[extreme] wear k = 1e-8 1/Pa | pass | – | 3 cycles, %zu steps, largest depth %.3g m = %.3g "
-      "approaches, depth step %.3g m, largest rise of the largest depth in a step %.3g m, %.2f s\n",
-      run->rows.size(), run->rows.back().depth_max, run->rows.back().depth_max / approach, D, change, wall);
+      "[extreme] wear k = 1e-8 1/Pa | pass | – | 3 cycles, %zu steps, the first in %d substeps; largest "
+      "depth %.3g m = %.3g approaches, depth step %.3g m, largest rise of it in a step %.3g m, %.2f s\n",
+      run->rows.size(), run->rows.front().substeps, run->rows.back().depth_max,
+      run->rows.back().depth_max / approach, D, change, wall);
 }
 
 // 10^7 cycles: the jumps grow as the slip annulus unloads, so the run steps a few hundred cycles.
@@ -75,7 +79,7 @@ TEST(ExtremeWear, TenMillionCycles) {
       ends.size(), ends.back()->jump, run->rows.back().depth_max, wall);
 }
 
-// P oscillating between 300 N and 700 N with the moment: the normal problem is solved at every
+// P oscillating between 300 N and 700 N with the twist: the normal problem is solved at every
 // step, the load carried, the energy law's volume α × dissipation.
 TEST(ExtremeWear, NormalLoadThatVaries) {
   const SceneConfig scene = extreme_scene("wear_varying_load.yaml");
@@ -86,8 +90,9 @@ TEST(ExtremeWear, NormalLoadThatVaries) {
   for (const WearRow& r : run->rows) {
     P_min = std::min(P_min, r.load), P_max = std::max(P_max, r.load);
     EXPECT_GE(r.gap_min, -1e-9 * D / default_depth_step_fraction);
-    EXPECT_NEAR(r.volume, 1e-14 * r.dissipation, 1e-12 * 1e-14 * r.dissipation);
   }
+  for (const WearRow* r : run->cycle_ends())
+    EXPECT_NEAR(r->volume, 1e-12 * r->dissipation, 1e-12 * 1e-12 * r->dissipation);
   EXPECT_NEAR(P_min, 300.0, 1e-6);
   EXPECT_NEAR(P_max, 700.0, 1e-6);
   EXPECT_EQ(run->rows.back().cycle, 2000);

@@ -15,6 +15,7 @@ namespace torslip::testing {
 
 struct WearRow {
   long long cycle = 0, jump = 0;
+  int substeps = 0;
   double volume = 0.0, depth_max = 0.0, dissipation = 0.0, stick_area = 0.0, contact_area = 0.0;
   double M = 0.0, twist = 0.0, load = 0.0;  // the moment, twist and Σ normal forces at the step
   double gap_min = 0.0;                     // smallest gap of the normal solution over the window
@@ -44,6 +45,7 @@ inline std::unique_ptr<WearRun> run_wear(const SceneConfig& scene) {
         WearRow row;
         row.cycle = d.cycle;
         row.jump = d.jump;
+        row.substeps = d.substeps;
         row.dissipation = d.dissipation;
         row.M = d.state->M;
         row.twist = d.state->motion.twist;

@@ -8,10 +8,11 @@ contact:
     body1: {sphere: {R: 0.0127}}
     body2: {flat: {}}
     P: 500.0
-grid: {n: 16}
+    window: {size: [1.4e-3, 1.4e-3]}
+grid: {n: 24}
 history:
-  control: moment
+  control: twist
   segments:
-    - cycle: {amplitude: 0.035, cycles: 1, steps_per_cycle: 4}
+    - cycle: {amplitude: 0.006, cycles: 1, steps_per_cycle: 4}
 wear: {law: archard, coefficient: 1.0e-8, cycles: 3}
 solver: {method: cone, tolerance: 1.0e-9, max_bisections: 8}
