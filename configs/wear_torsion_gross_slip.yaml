@@ -16,7 +16,7 @@ history:
   segments:
     # Twist amplitude 0.03 rad: every element slips (the contact starts to slip through at ~0.004 rad).
     - cycle: {amplitude: 0.03, cycles: 1, steps_per_cycle: 8, shape: triangle}
-wear: {law: energy, coefficient: 1.0e-14, share: [0.5, 0.5], cycles: 5000}
+wear: {law: energy, coefficient: 5.0e-14, share: [0.5, 0.5], cycles: 10000}
 solver: {method: cone, tolerance: 1.0e-9}
 output:
   file: outputs/wear_torsion_gross_slip.h5
