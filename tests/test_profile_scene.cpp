@@ -61,9 +61,11 @@ TEST_F(Config, ProfileErrors) {
   expect_error(replaced(kProfileScene, "  profile:", "  hertz: {R1: 0.01, P: 1}\n  profile:"),
                "scene.yaml:7:3", "contact", "not 'hertz' and 'profile'");
   expect_error(replaced(kProfileScene, "friction: 0.1\n", ""), "scene.yaml:1:1", "friction", "missing key");
-  // The load of a profile contact is constant: a P channel is refused.
-  expect_error(replaced(kProfileScene, "{to: 0.05, steps: 2}", "{to: {M: 0.05, P: 3000.0}, steps: 2}"),
-               "scene.yaml:15:31", "history.segments[0].ramp.to.P", "constant contact.profile.P");
+  // A profile contact takes the P channel (its normal problem is solved again), a positive load.
+  EXPECT_TRUE(parse(replaced(kProfileScene, "{to: 0.05, steps: 2}", "{to: {M: 0.05, P: 3000.0}, steps: 2}"))
+                  .history.varying_load);
+  expect_error(replaced(kProfileScene, "{to: 0.05, steps: 2}", "{to: {M: 0.05, P: -1.0}, steps: 2}"),
+               "scene.yaml:15:31", "history.segments[0].ramp.to.P", "must be positive");
 }
 
 TEST(Profile, BodyHeights) {

@@ -135,6 +135,12 @@ void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim) {
   hdf5.set_number_attribute("setup_time", sim.setup_time());
   hdf5.set_integer_attribute("elements", sim.grid().size());
   if (sim.method() == Method::axisym) hdf5.set_integer_attribute("rings", sim.grid().size());
+  if (const WearModel* w = sim.wear()) {  // docs/OUTPUT.md: the law, its coefficient, share, depth step
+    hdf5.set_attribute("wear_law", w->config().law == WearConfig::Law::archard ? "archard" : "energy");
+    hdf5.set_number_attribute("wear_coefficient", w->config().coefficient);
+    hdf5.set_number_attribute("wear_share_body1", w->config().share1);
+    hdf5.set_number_attribute("wear_depth_step", w->depth_step());
+  }
 }
 
 // Each history file's values as read (and its times), /records/<k> for the k-th file segment of
@@ -427,12 +433,6 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
         write_number_attributes(*rec, sim);
-        if (const WearModel* w = sim.wear()) {  // docs/OUTPUT.md, "Wear"
-          rec->set_attribute("wear_law", w->config().law == WearConfig::Law::archard ? "archard" : "energy");
-          rec->set_number_attribute("wear_coefficient", w->config().coefficient);
-          rec->set_number_attribute("wear_share_body1", w->config().share1);
-          rec->set_number_attribute("wear_depth_step", w->depth_step());
-        }
         // The load is constant: the pressure is one field for the whole run.
         if (scene.output.pressure && !pressure_steps)
           rec->write_dataset("fields", "pressure", {grid.pressure.data(), grid.pressure.data() + grid.size()},
