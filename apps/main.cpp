@@ -15,6 +15,7 @@
 
 #include "bench.hpp"
 #include "bench/accuracy.hpp"
+#include "bench/channels.hpp"
 #include "bench/wear.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
@@ -51,6 +52,7 @@ struct BenchCommand {
   bool wear = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
+  bool channels = false;
 };
 
 void add_run(CLI::App& app, RunCommand& c) {
@@ -100,6 +102,8 @@ void add_bench(CLI::App& app, BenchCommand& c) {
   c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
   c.app->add_flag("--wear", c.wear,
                   "only fretting wear: 10^5 cycles of partial-slip torsion, 64 elements across");
+  c.app->add_flag("--channels", c.channels,
+                  "only the load steps with a tangential force beside the moment, at 300 elements across");
 }
 
 struct CyclesCommand {
@@ -171,6 +175,10 @@ int bench_command(const BenchCommand& c) {
     return 0;
   }
   if (c.wear) return torslip::bench::wear_section(64, 100000, report);
+  if (c.channels) {
+    torslip::bench::channels_section(300, report);
+    return 0;
+  }
   if (c.normal) {
     std::vector<int> sizes = {1000, 10000, 100000, 1000000};
     std::erase_if(sizes, [&](int n) { return n > c.step_max; });

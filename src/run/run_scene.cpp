@@ -302,7 +302,7 @@ class StepRecorder {
     const OutputConfig& o = scene_.output;
     SlipFields f;
     if (o.wear_depth && d.wear) f.wear_depth = &d.wear->depth();
-    if (o.pressure && d.normal_force) f.pressure = &(pressure_ = *d.normal_force / (grid_.h * grid_.h));
+    f.pressure = o.pressure ? d.pressure : nullptr;
     if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return f;
     const int n = grid_.size();
     if (slip_sum_.size() != n) slip_sum_ = work_density_ = Eigen::VectorXd::Zero(n);
@@ -338,7 +338,6 @@ class StepRecorder {
   Eigen::VectorXd traction_;
   const Eigen::VectorXd traction_area_;      // m², what each element's force is divided by
   Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
-  Eigen::VectorXd pressure_;                 // Pa, of a profile contact whose pressure changes
   double max_twist_ = 0.0, dissipation_ = 0.0;
   std::size_t steps_ = 0;
 };
@@ -419,22 +418,17 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
   const OutputConfig& o = scene.output;
-  // A pressure that changes (a profile contact under a varying load or wear) is a field per step.
-  const bool pressure_steps = o.pressure && sim.profile() && scene.history.varying_load;
-  const FieldsRequest fields{o.traction,
-                             o.state,
-                             o.compression,
-                             o.slip,
-                             o.slip_accumulated,
-                             o.dissipation_density,
-                             o.wear_depth && scene.wear,
-                             pressure_steps};
+  // Where the load or the worn shape changes, the pressure is a field of every step; else one array.
+  const bool pressure_per_step = o.pressure && scene.history.varying_load;
+  const FieldsRequest fields{o.traction,         o.state,
+                             o.compression,      o.slip,
+                             o.slip_accumulated, o.dissipation_density,
+                             pressure_per_step,  o.wear_depth && scene.wear};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
         write_number_attributes(*rec, sim);
-        // The load is constant: the pressure is one field for the whole run.
-        if (scene.output.pressure && !pressure_steps)
+        if (scene.output.pressure && !pressure_per_step)
           rec->write_dataset("fields", "pressure", {grid.pressure.data(), grid.pressure.data() + grid.size()},
                              "Pa");
         int record = 0;

@@ -151,7 +151,7 @@ bool Simulation::solve_target(const Target& tg, const StepTarget& from, const St
   d.dissipation = dissipation_;
   d.slip = &step_slip_;
   d.work = &step_work_;
-  if (scene_.history.varying_load) d.contact_area = &load_area_;
+  if (scene_.history.varying_load) d.contact_area = &load_area_, d.pressure = &pressure_;
   if (normal_) d.normal_force = &normal_->force();
   d.wear = wear_.get();
   d.cycle = cycles_done_;
