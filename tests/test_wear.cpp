@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "config_fixture.hpp"
 #include "torslip/geometry/hertz.hpp"
@@ -164,4 +166,30 @@ TEST(Wear, PartialSlipTorsionWearsAnAnnulusAndLoadsTheStickZone) {
   const double rate_last = (ends.back()->depth_max - ends[ends.size() - 2]->depth_max) /
                            double(ends.back()->cycle - ends[ends.size() - 2]->cycle);
   EXPECT_LT(rate_last, 0.5 * rate_first);
+  std::printf(
+      "[wear] partial-slip torsion, %d elements: c = %.3f a, deepest at r = %.3f a; load outside c %.4g N "
+      "after cycle %lld, %.4g N after cycle %lld; wear rate %.3g m/cycle, then %.3g m/cycle\n",
+      g.size(), c / ball_a, r_deep / ball_a, annulus_load_first, ends.front()->cycle, annulus_load_last,
+      ends.back()->cycle, rate_first, rate_last);
+}
+
+// The jumping's error is that of an explicit step in the number of cycles: the scar after 3000
+// cycles changes less each time the depth step (so every jump) is halved, by about half as much.
+TEST(Wear, ScarConvergesAsTheJumpsShrink) {
+  std::vector<Eigen::VectorXd> scars;
+  for (double D : {4e-7, 2e-7, 1e-7}) {
+    std::ostringstream w;
+    w << "wear: {law: archard, coefficient: 2.0e-13, cycles: 3000, max_depth_step: " << D << "}\n";
+    const auto run = run_wear(parse_scene(ball_scene(16, 0.006, w.str()), "jumps.yaml"));
+    ASSERT_EQ(run->status, RunStatus::done) << run->message;
+    scars.push_back(run->cycle_ends().back()->depth);
+  }
+  const double w_max = scars.back().maxCoeff();
+  const double coarse = (scars[0] - scars[1]).cwiseAbs().maxCoeff() / w_max;
+  const double fine = (scars[1] - scars[2]).cwiseAbs().maxCoeff() / w_max;
+  std::printf(
+      "[wear] scar after 3000 cycles: change %.4f of w_max when D halves from 4e-7 m, %.4f from 2e-7 m\n",
+      coarse, fine);
+  EXPECT_LT(fine, 0.75 * coarse);
+  EXPECT_LT(fine, 0.1);
 }

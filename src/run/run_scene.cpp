@@ -191,7 +191,7 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
         << " m; the grid key is not used), " << sim.targets().size() << " steps, " << sim.solver().name()
         << " solver, set up in " << std::setprecision(3) << sim.setup_time() << " s\n";
   else
-    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.targets().size() << " steps, "
+    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.planned_steps() << " steps, "
         << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
         << std::setprecision(3) << sim.setup_time() << " s\n";
   if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, scene, *pc);
@@ -443,7 +443,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   for (const std::string& w : sim.warnings()) err << "torslip: warning: " << w << "\n";
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
-  RunReport report(scene, opt, log, sim.targets().size());
+  RunReport report(scene, opt, log, sim.planned_steps());
   StepRecorder record(scene, grid, sim.method() == Method::axisym, sim.profile(), *hdf5, *csv_rec, report);
   std::string message;
   RunStatus status = RunStatus::done;
@@ -461,7 +461,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   }
   report.finish();
   if (status != RunStatus::done)
-    message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.targets().size()) +
+    message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.planned_steps()) +
                " steps in " + h5 + " and " + csv;
   close_files(*hdf5, *csv_rec, status_name(status), message);
   // The torsion references hold without a tangential load or a changing normal load only.

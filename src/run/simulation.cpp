@@ -81,6 +81,7 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     set_up_grid_solver(compliance);
   }
   state_ = ContactState::unloaded(grid_.size());
+  if (!wear_) planned_steps_ = targets_.size();
   warnings_ = scene_warnings(scene_, grid_, targets_);
   if (auto notice = beyond_capacity(scene_, targets_, max_moment_)) warnings_.push_back(*notice);
   setup_time_ = std::chrono::duration<double>(clock::now() - t0).count();
@@ -160,6 +161,9 @@ void Simulation::set_up_wear() {
       cycle_segment_ = static_cast<int>(s);
       cycles_total_ = scene_.wear->cycles > 0 ? scene_.wear->cycles : scene_.history.segments[s].cycles;
     }
+  const auto per_cycle = static_cast<std::size_t>(std::count_if(
+      targets_.begin(), targets_.end(), [&](const Target& t) { return t.segment == cycle_segment_; }));
+  planned_steps_ = targets_.size() + static_cast<std::size_t>(cycles_total_ - 1) * per_cycle;
 }
 
 void Simulation::restart() {

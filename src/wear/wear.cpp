@@ -36,9 +36,12 @@ long long WearModel::jump_size(long long remaining) const {
     if (fit < static_cast<double>(n)) n = static_cast<long long>(fit);
   }
   if (last_jump_ > 0 && last_rate_.size() == pending_.size() && rate > 0.0) {
-    // Refined where the result changes: a cycle's wear that differs from the last jump's by more
-    // than jump_change_limit (the pressure it moved answers back) halves the jump; else it may double.
-    const double change = (pending_ - last_rate_).cwiseAbs().maxCoeff() / rate;
+    // Refined where the result changes: the last jump applied the last cycle's wear where this
+    // cycle's would have been right; where the two differ over that jump by more than
+    // jump_change_limit of the depth step (the pressure it moved answers back) the jump halves,
+    // else it may double.
+    const double change =
+        static_cast<double>(last_jump_) * (pending_ - last_rate_).cwiseAbs().maxCoeff() / depth_step_;
     const long long grown =
         last_jump_ <= std::numeric_limits<long long>::max() / 2 ? 2 * last_jump_ : last_jump_;
     n = std::min(n, change > jump_change_limit ? std::max(1LL, last_jump_ / 2) : grown);

@@ -101,6 +101,9 @@ class Simulation {
   Method method() const { return method_; }  // as resolved: never Method::automatic
   const StepSolver& solver() const { return *solver_; }
   const std::vector<Target>& targets() const { return targets_; }
+  // The steps run() takes at most: the targets, and with wear every cycle of the cycle segment
+  // stepped (the jumps make it fewer).
+  std::size_t planned_steps() const { return planned_steps_; }
   double setup_time() const { return setup_time_; }
   const std::string& operator_name() const { return operator_name_; }
   // Largest moment the discrete contact can carry (N·m) and the centre it spins about then (m):
@@ -155,6 +158,7 @@ class Simulation {
   // dissipation at the stepped cycle's start, and whether wear was applied within that cycle.
   int cycle_segment_ = -1;
   long long cycles_total_ = 0, cycles_done_ = 0;
+  std::size_t planned_steps_ = 0;
   double cycle_start_dissipation_ = 0.0;
   bool cycle_cut_ = false;
   Eigen::VectorXd step_slip_, step_work_;  // the last step's, for StepData

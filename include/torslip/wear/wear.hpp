@@ -10,9 +10,10 @@
 
 namespace torslip {
 
-// The largest change of a cycle's wear from the last jumped cycle's (relative to its largest
-// depth) under which the next jump may grow; above it the jump halves.
-inline constexpr double jump_change_limit = 0.1;
+// The largest change of a cycle's wear from the last jumped cycle's, times the last jump (the
+// error that jump made in the depth), relative to the depth step, under which the next jump may
+// grow; above it the jump halves.
+inline constexpr double jump_change_limit = 0.02;
 
 class WearModel {
  public:
@@ -30,7 +31,8 @@ class WearModel {
 
   // The cycles one cycle's pending wear stands for: as many as keep every element's change within
   // the depth step; at most half the last jump where the cycle's wear differs from the last jumped
-  // cycle's by more than jump_change_limit of its largest value, else at most twice it; at most
+  // cycle's, over that jump, by more than jump_change_limit of the depth step, else at most twice
+  // it; at most
   // max_jump and `remaining`; at least 1.
   long long jump_size(long long remaining) const;
   // The pending wear, times `cycles`, into the worn depth; the pending sum starts again at zero.
