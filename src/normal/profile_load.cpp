@@ -41,8 +41,11 @@ ProfileNormal::ProfileNormal(const ProfileContact& contact, const ProfileConfig&
 void ProfileNormal::solve(double P, const Eigen::VectorXd& worn) {
   Eigen::VectorXd g = g0_;
   for (std::size_t k = 0; k < cell_.size(); ++k) g[cell_[k]] += worn[k];
-  const Eigen::VectorXd start = solution_.pressure;
-  NormalSolution s = solve_normal(K_, g, P, {.start = &start});
+  // From the last pressure, scaled to the new load.
+  const double h2 = K_.lattice().h * K_.lattice().h, last = solution_.pressure.sum() * h2;
+  NormalOptions options;
+  if (last > 0.0 && solution_.pressure.size() == g.size()) options.start = solution_.pressure * (P / last);
+  NormalSolution s = solve_normal(K_, g, P, options);
   ++solves_;
   if (!s.converged) {
     std::ostringstream m;
@@ -61,7 +64,6 @@ void ProfileNormal::solve(double P, const Eigen::VectorXd& worn) {
       throw SolverError(m.str());
     }
   }
-  const double h2 = K_.lattice().h * K_.lattice().h;
   for (std::size_t k = 0; k < cell_.size(); ++k) {
     force_[k] = s.pressure[cell_[k]] * h2;
     area_[k] = force_[k] > 0.0 ? h2 : 0.0;
