@@ -16,6 +16,7 @@
 #include "bench.hpp"
 #include "bench/accuracy.hpp"
 #include "bench/channels.hpp"
+#include "bench/wear.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
 #include "study.hpp"
@@ -48,6 +49,7 @@ struct BenchCommand {
   bool no_cycle = false;
   bool normal = false;
   bool accuracy = false;
+  bool wear = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
   std::vector<std::string> accuracy_forms = {"hertz", "profile"};
@@ -100,6 +102,8 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->delimiter(',')
       ->capture_default_str();
   c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
+  c.app->add_flag("--wear", c.wear,
+                  "only fretting wear: 10^5 cycles of partial-slip torsion, 64 elements across");
   c.app
       ->add_option("--accuracy-forms", c.accuracy_forms,
                    "its forms of the scene: hertz (the pressure prescribed), "
@@ -186,6 +190,7 @@ int bench_command(const BenchCommand& c) {
                                      c.accuracy_machine_cache);
     return 0;
   }
+  if (c.wear) return torslip::bench::wear_section(64, 100000, report);
   if (c.channels) {
     torslip::bench::channels_section(300, report);
     return 0;

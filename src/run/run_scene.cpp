@@ -20,6 +20,7 @@
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/solvers/axisym.hpp"
+#include "torslip/wear/wear.hpp"
 
 namespace torslip {
 
@@ -42,7 +43,8 @@ std::string output_path(const std::string& option, const std::string& from_scene
 // times, gross_slip under twist control; the load channels Fx, Fy, P (and a Hertz contact's
 // radius) last, so that the other columns keep their places; a profile contact's approach and
 // contact area after them.
-std::vector<Column> series_columns(int n_regions, Control control, bool times, bool hertz, bool profile) {
+std::vector<Column> series_columns(int n_regions, Control control, bool times, bool hertz, bool profile,
+                                   bool wear) {
   std::vector<Column> columns = {{"step", true, "1"},
                                  {"segment", true, "1"},
                                  {"M", false, "N*m"},
@@ -67,6 +69,11 @@ std::vector<Column> series_columns(int n_regions, Control control, bool times, b
   columns.push_back({"P", false, "N"});
   if (hertz) columns.push_back({"contact_radius", false, "m"});
   if (profile) columns.insert(columns.end(), {{"approach", false, "m"}, {"contact_area", false, "m^2"}});
+  if (wear)
+    columns.insert(columns.end(), {{"cycle", true, "1"},
+                                   {"jump", true, "1"},
+                                   {"wear_volume", false, "m^3"},
+                                   {"wear_depth_max", false, "m"}});
   return columns;
 }
 
@@ -128,6 +135,12 @@ void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim) {
   hdf5.set_number_attribute("setup_time", sim.setup_time());
   hdf5.set_integer_attribute("elements", sim.grid().size());
   if (sim.method() == Method::axisym) hdf5.set_integer_attribute("rings", sim.grid().size());
+  if (const WearModel* w = sim.wear()) {  // docs/OUTPUT.md: the law, its coefficient, share, depth step
+    hdf5.set_attribute("wear_law", w->config().law == WearConfig::Law::archard ? "archard" : "energy");
+    hdf5.set_number_attribute("wear_coefficient", w->config().coefficient);
+    hdf5.set_number_attribute("wear_share_body1", w->config().share1);
+    hdf5.set_number_attribute("wear_depth_step", w->depth_step());
+  }
 }
 
 // Each history file's values as read (and its times), /records/<k> for the k-th file segment of
@@ -178,7 +191,7 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
         << " m; the grid key is not used), " << sim.targets().size() << " steps, " << sim.solver().name()
         << " solver, set up in " << std::setprecision(3) << sim.setup_time() << " s\n";
   else
-    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.targets().size() << " steps, "
+    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.planned_steps() << " steps, "
         << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
         << std::setprecision(3) << sim.setup_time() << " s\n";
   if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, scene, *pc);
@@ -227,6 +240,8 @@ class StepRecorder {
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
     append_channels(d, row);
     if (profile_) row.insert(row.end(), {profile_->normal.approach, profile_->normal.contact_area});
+    if (d.wear)
+      row.insert(row.end(), {double(d.cycle), double(d.jump), d.wear->volume(), d.wear->max_depth()});
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
@@ -285,27 +300,27 @@ class StepRecorder {
   // the frictional work per unit area (the element's square, as for the traction).
   SlipFields slip_fields(const StepData& d) {
     const OutputConfig& o = scene_.output;
-    const Eigen::VectorXd* pressure = o.pressure ? d.pressure : nullptr;
-    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) {
-      SlipFields only_pressure;
-      only_pressure.pressure = pressure;
-      return only_pressure;
-    }
+    SlipFields f;
+    if (o.wear_depth && d.wear) f.wear_depth = &d.wear->depth();
+    f.pressure = o.pressure ? d.pressure : nullptr;
+    if (!(o.slip || o.slip_accumulated || o.dissipation_density) || !d.slip || !d.work) return f;
     const int n = grid_.size();
     if (slip_sum_.size() != n) slip_sum_ = work_density_ = Eigen::VectorXd::Zero(n);
     for (int k = 0; k < n; ++k) {
       slip_sum_[k] += d.slip->segment<2>(2 * k).norm();
       work_density_[k] += (*d.work)[k] / traction_area_[k];
     }
-    return {o.slip ? d.slip : nullptr, o.slip_accumulated ? &slip_sum_ : nullptr,
-            o.dissipation_density ? &work_density_ : nullptr, pressure};
+    f.slip = o.slip ? d.slip : nullptr;
+    f.slip_accumulated = o.slip_accumulated ? &slip_sum_ : nullptr;
+    f.dissipation_density = o.dissipation_density ? &work_density_ : nullptr;
+    return f;
   }
 
   // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
   void append_channels(const StepData& d, std::vector<double>& row) const {
     const ContactState& state = *d.state;
     const auto& hertz = scene_.contact.hertz;
-    const double P = hertz ? d.target.side[side_normal] : grid_.P.sum();
+    const double P = hertz || scene_.history.varying_load ? d.target.side[side_normal] : grid_.P.sum();
     row.insert(row.end(), {state.Fx, state.Fy, P});
     if (hertz) row.push_back(hertz_spheres(scene_.body1, scene_.body2, hertz->R1, hertz->R2, P).a);
   }
@@ -397,17 +412,18 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const ContactGrid& grid = sim.grid();
   const std::vector<Column> columns = series_columns(
       static_cast<int>(grid.region_area.size()), scene.history.control, history_has_times(scene.history),
-      scene.contact.hertz.has_value(), sim.profile() != nullptr);
+      scene.contact.hertz.has_value(), sim.profile() != nullptr, scene.wear.has_value());
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
   const Attributes attrs = run_attributes(scene, sim, left_out);
   const OutputConfig& o = scene.output;
-  // Where the load changes, the pressure is a field of every step; else one array for the run.
+  // Where the load or the worn shape changes, the pressure is a field of every step; else one array.
   const bool pressure_per_step = o.pressure && scene.history.varying_load;
-  const FieldsRequest fields{
-      o.traction,       o.state, o.compression, o.slip, o.slip_accumulated, o.dissipation_density,
-      pressure_per_step};
+  const FieldsRequest fields{o.traction,         o.state,
+                             o.compression,      o.slip,
+                             o.slip_accumulated, o.dissipation_density,
+                             pressure_per_step,  o.wear_depth && scene.wear};
   std::unique_ptr<Hdf5Recorder> hdf5 = open_output(
       [&] {
         auto rec = std::make_unique<Hdf5Recorder>(h5, columns, grid, fields, attrs);
@@ -427,7 +443,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   for (const std::string& w : sim.warnings()) err << "torslip: warning: " << w << "\n";
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
-  RunReport report(scene, opt, log, sim.targets().size());
+  RunReport report(scene, opt, log, sim.planned_steps());
   StepRecorder record(scene, grid, sim.method() == Method::axisym, sim.profile(), *hdf5, *csv_rec, report);
   std::string message;
   RunStatus status = RunStatus::done;
@@ -445,7 +461,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   }
   report.finish();
   if (status != RunStatus::done)
-    message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.targets().size()) +
+    message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.planned_steps()) +
                " steps in " + h5 + " and " + csv;
   close_files(*hdf5, *csv_rec, status_name(status), message);
   // The torsion references hold without a tangential load or a changing normal load only.

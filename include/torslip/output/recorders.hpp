@@ -25,9 +25,10 @@ struct FieldsRequest {
   bool slip = false;                 // /fields/slip: steps × elements × 2, m
   bool slip_accumulated = false;     // /fields/slip_accumulated: steps × elements, m
   bool dissipation_density = false;  // /fields/dissipation_density: steps × elements, J/m²
-  bool pressure = false;             // /fields/pressure: steps × elements, Pa (the load changes)
+  bool pressure = false;             // /fields/pressure: steps × elements, Pa (a pressure that changes)
+  bool wear_depth = false;           // /fields/wear_depth: steps × elements, m
   bool any() const {
-    return traction || state || slip || slip_accumulated || dissipation_density || pressure;
+    return traction || state || slip || slip_accumulated || dissipation_density || wear_depth || pressure;
   }
 };
 
@@ -41,6 +42,7 @@ struct SlipFields {
   const Eigen::VectorXd* slip_accumulated = nullptr;     // N, m
   const Eigen::VectorXd* dissipation_density = nullptr;  // N, J/m²
   const Eigen::VectorXd* pressure = nullptr;             // N, Pa
+  const Eigen::VectorXd* wear_depth = nullptr;           // N, m
 };
 
 class Hdf5Recorder {
