@@ -56,6 +56,8 @@ fi
 /usr/bin/python3 scripts/paper_table.py "$out" "$out/extra.md"
 # The two forms of CONTACT's torsion scene: numbers from `scripts/bench.sh --accuracy`, kept apart.
 { echo; cat "$out/accuracy_forms.md"; } >> "$out/extra.md"
+# The wear results: printed by the wear tests and by `torslip bench --wear`, kept apart.
+{ echo; cat "$out/wear.md"; } >> "$out/extra.md"
 if [ -f docs/STABILITY.md ]; then
   { echo; echo "## Stability"; echo; echo "(From docs/STABILITY.md.)"; tail -n +2 docs/STABILITY.md | sed 's/^## /### /'; } >> "$out/extra.md"
 fi
