@@ -97,7 +97,7 @@ std::unique_ptr<CrossWorkspace> fft_kernel(const WindowLattice& L, double D) {
 }  // namespace
 
 CrossInfluence::CrossInfluence(const WindowLattice& lattice, double D, Kind kind)
-    : lattice_(lattice), kind_(kind) {
+    : D_(D), lattice_(lattice), kind_(kind) {
   if (kind == Kind::fft) {
     work_ = fft_kernel(lattice, D);
     return;

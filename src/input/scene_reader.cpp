@@ -338,8 +338,15 @@ void read_history(const Reader& r, const Node& n, const ContactConfig& contact, 
 void read_solver(const Reader& r, const Node& n, SolverConfig& solver) {
   const Map m(r, n, "solver",
               {"method", "operator", "tolerance", "max_iterations", "max_bisections", "rings", "nested_start",
-               "preconditioner"});
+               "preconditioner", "coupling", "loading_steps"});
   solver.mark = r.mark(n);
+  if (m.has("coupling")) {
+    solver.coupling =
+        static_cast<Coupling>(r.word(*m.get("coupling"), m.path("coupling"), "coupling",
+                                     std::vector<std::string>(coupling_words.begin(), coupling_words.end())));
+    solver.coupling_mark = r.mark(*m.get("coupling"));
+  }
+  if (m.has("loading_steps")) solver.loading_steps = m.integer("loading_steps", 1, 10000);
   if (m.has("method")) {
     solver.method =
         static_cast<Method>(r.word(*m.get("method"), m.path("method"), "method",

@@ -1,6 +1,7 @@
 // A scene run end to end: the Simulation's steps, each recorded at once into the HDF5 and CSV
 // files (so a run stopped half-way leaves every finished step), with the log's header and summary.
 #include "torslip/run/run_scene.hpp"
+#include "torslip/coupling/coupling.hpp"
 #include "torslip/output/reference_group.hpp"
 
 #include <cmath>
@@ -163,9 +164,17 @@ void print_normal_solve(std::ostream& log, const SceneConfig& scene, const Profi
       << pc.lattice.ny << " cells; contact area " << n.contact_area << " m^2, approach " << n.approach
       << " m, " << n.iterations << " CG iterations, residual " << std::setprecision(2) << n.residual.max()
       << ", " << n.wall_time << " s\n";
-  const BodyConfig &b1 = scene.body1, &b2 = scene.body2;
-  if (b2.rigid || b1.E != b2.E || b1.nu != b2.nu)
-    log << "  dissimilar bodies: the coupling of the normal and tangential problems is neglected\n";
+}
+
+// The coupling, and the normal loading stage's steps (their stick ratio: c/a on a circle).
+void print_coupling(std::ostream& log, const SceneConfig& scene, const Simulation& sim) {
+  const std::string notice = coupling_notice(scene, sim.coupling());
+  if (!notice.empty()) log << "  " << notice << "\n";
+  if (!sim.loading()) return;
+  for (const LoadingStep& s : sim.loading()->steps)
+    log << std::setprecision(6) << "  loading P = " << s.P << " N: stick ratio " << s.stick_ratio << ", "
+        << s.passes << " passes, " << s.iterations << " iterations, residual " << std::setprecision(2)
+        << s.residual << "\n";
 }
 
 // The log's opening lines: the scene, its discretisation and set-up, what the run leaves out.
@@ -182,6 +191,7 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
         << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
         << std::setprecision(3) << sim.setup_time() << " s\n";
   if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, scene, *pc);
+  print_coupling(log, scene, sim);
   log << "  largest moment the contact can carry: " << std::setprecision(6) << sim.max_moment() << " N*m\n";
   for (const std::string& l : left_out) log << "  left out: " << l << "\n";
 }

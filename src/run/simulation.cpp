@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "torslip/common/memory.hpp"
+#include "torslip/coupling/coupling.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/history/history.hpp"
@@ -129,6 +130,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   method_ = resolved_method(scene_);
+  coupling_ = resolved_coupling(scene_);
+  if (coupling_ != Coupling::none) method_ = Method::cone;  // the coupled solve runs on the 2D grid
   const Compliance compliance = pair_compliance(scene_.body1, scene_.body2);
   if (method_ == Method::axisym) {
     set_up_rings(compliance);
@@ -139,7 +142,7 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     set_up_grid(compliance);
     set_up_grid_solver(compliance);
   }
-  state_ = ContactState::unloaded(grid_.size());
+  state_ = start_state();
   warnings_ = scene_warnings(scene_, grid_, targets_);
   if (auto notice = beyond_capacity(scene_, targets_, max_moment_)) warnings_.push_back(*notice);
   setup_time_ = std::chrono::duration<double>(clock::now() - t0).count();
@@ -168,6 +171,7 @@ void Simulation::set_up_grid(const Compliance& compliance) {
   if (scene_.contact.profile) {  // the contact and its pressure from the normal solve (constant P)
     profile_ = std::make_unique<ProfileContact>(profile_contact(scene_));
     grid_ = profile_->grid;
+    grid_ = coupled_grid(scene_, coupling_, grid_);
   } else {
     // A normal load that changes: the grid covers the largest contact of the whole history.
     SceneConfig largest = scene_;
@@ -210,7 +214,7 @@ void Simulation::set_normal_load(double P) {
 void Simulation::set_up_grid_solver(const Compliance& compliance) {
   SolverConfig config = scene_.solver;
   // The coarse grids of the nested start keep the friction bounds they were built with.
-  if (scene_.history.varying_load) config.nested_start = false;
+  if (scene_.history.varying_load || coupling_ != Coupling::none) config.nested_start = false;
   switch (method_) {
     case Method::automatic:
     case Method::axisym:  // resolved by the constructor
@@ -223,6 +227,12 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
     case Method::paper_nlp:
       solver_ = make_paper_nlp_solver(*problem_, scene_.solver);
       break;
+  }
+  if (coupling_ != Coupling::none) {
+    coupled_ = std::make_unique<CoupledContact>(scene_, grid_, profile_.get(), coupling_);
+    loading_ = std::make_unique<LoadingStage>(couple_solver(scene_, *problem_, *coupled_, solver_));
+    max_moment_ = problem_->max_moment;
+    gross_slip_centre_ = problem_->gross_slip_centre;
   }
   if (solver_->incremental()) return;
   // A total formulation has no memory: it is right only where the load never turns back.
@@ -261,7 +271,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
                           const std::function<bool()>& interrupted, std::string& message) {
   using clock = std::chrono::steady_clock;
   const Control control = scene_.history.control;
-  state_ = ContactState::unloaded(grid_.size());
+  state_ = start_state();
   if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
   double dissipation = 0.0;
   StepTarget reached = step_target(scene_.history, Target{});
@@ -325,8 +335,12 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
 
 namespace torslip {
 
+ContactState Simulation::start_state() const {
+  return loading_ ? loading_->state : ContactState::unloaded(grid_.size());
+}
+
 void Simulation::reset() {
-  state_ = ContactState::unloaded(grid_.size());
+  state_ = start_state();
   driven_value_ = driven_dissipation_ = 0.0;
   driven_steps_ = 0;
 }

@@ -148,6 +148,7 @@ Residual contact_residual(const ContactProblem& p, const Eigen::VectorXd& F_old,
     s[2 * k] = w.dx - w.twist * y[k] - u[2 * k];
     s[2 * k + 1] = w.dy + w.twist * x[k] - u[2 * k + 1];
   }
+  if (p.imposed_slip.size() == s.size()) s += p.imposed_slip;
   Residual r;
   const double g_mean = p.g.mean();
   double Fx = 0.0, Fy = 0.0, Mz = 0.0, lever = 0.0;

@@ -58,8 +58,10 @@ class CrossInfluence {
   void gap_of_tangential(const Eigen::VectorXd& F, Eigen::VectorXd& g) const;
   const WindowLattice& lattice() const { return lattice_; }
   Kind kind() const { return kind_; }
+  bool zero() const { return D_ == 0.0; }  // β = 0: both products vanish
 
  private:
+  double D_ = 0.0;
   WindowLattice lattice_;
   Kind kind_;
   Eigen::MatrixXd B_;  // dense: 2 cells × cells, B(2k + c, l) = component c at x_k from 1 N at x_l

@@ -170,6 +170,12 @@ inline constexpr int default_rings = 100;
 // Largest accepted solver.rings (the influence matrix is n² doubles: 134 MB at 4096).
 inline constexpr int max_rings = 4096;
 
+// solver.coupling: how the normal and tangential problems of dissimilar bodies see each other
+// (docs/THEORY.md, "Coupling of the normal and tangential problems"); automatic: full for a profile
+// contact of dissimilar bodies, none otherwise.
+enum class Coupling { automatic, none, goodman, full };
+inline constexpr std::array<const char*, 4> coupling_words = {"auto", "none", "goodman", "full"};
+
 struct SolverConfig {
   Method method = Method::automatic;
   OperatorKind operator_kind = OperatorKind::automatic;  // key `operator`
@@ -179,6 +185,9 @@ struct SolverConfig {
   int rings = 0;                       // rings across the radius on the axisymmetric path; 0: default_rings
   bool lattice_preconditioner = true;  // key preconditioner (auto | diagonal): cone's CG with FFT products
   bool nested_start = true;  // key nested_start (auto | off): cone starts large FFT steps from a coarser grid
+  Coupling coupling = Coupling::automatic;
+  int loading_steps = 10;  // the coupled normal loading from zero before the history, in steps
+  Mark coupling_mark;
   Mark mark;
   Mark method_mark, operator_mark, rings_mark;  // where those keys' values are (line 0 when left out)
 };

@@ -16,6 +16,8 @@ namespace torslip {
 struct Rings;
 struct RingProblem;
 struct ProfileContact;
+class CoupledContact;
+struct LoadingStage;
 
 // How a run ended. Set-up failures are exceptions (InputError, SolverError) instead; the program
 // maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
@@ -96,6 +98,10 @@ class Simulation {
   // What is doubtful about the scene, found before the first step (torslip/run/scene_checks.hpp):
   // each a "FILE:LINE:COLUMN: key 'k': ..." line; empty when nothing is.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // solver.coupling as resolved, and the normal loading stage it ran at set-up (nullptr: none; its
+  // final state is the history's start).
+  Coupling coupling() const { return coupling_; }
+  const LoadingStage* loading() const { return loading_.get(); }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
@@ -134,6 +140,10 @@ class Simulation {
   // step(): the last target reached, the dissipation so far and the steps taken.
   double driven_value_ = 0.0, driven_dissipation_ = 0.0;
   std::size_t driven_steps_ = 0;
+  Coupling coupling_ = Coupling::none;
+  std::unique_ptr<CoupledContact> coupled_;
+  std::unique_ptr<LoadingStage> loading_;
+  ContactState start_state() const;  // the unloaded state, or the loading stage's end
 
   // The set-up's steps, in the order the constructor takes them.
   void set_up_rings(const Compliance& compliance);

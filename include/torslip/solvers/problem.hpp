@@ -50,6 +50,9 @@ struct ContactProblem {
   double max_moment = 0.0;   // largest moment the contact can carry: min_c Σ g_k |x_k − c|, N·m
   Eigen::Vector2d gross_slip_centre;  // the minimising c (weighted Fermat–Weber point), m
   ContactSymmetry symmetry;           // found on the lattice, to 1e-9 of the largest g_k
+  // 2N or empty: a slip increment of body 1 against body 2 this step from another cause, added to
+  // every s_k (the tangential displacements a change of pressure causes on dissimilar bodies), m.
+  Eigen::VectorXd imposed_slip;
   int size() const { return grid.size(); }
 };
 
@@ -66,6 +69,7 @@ struct ContactState {
   RigidMotion motion;         // accumulated rigid motion
   double M = 0.0;             // moment Σ x_k × F_k, N·m
   double Fx = 0.0, Fy = 0.0;  // net tangential force Σ F_k on body 2 (the force applied to body 1), N
+  Eigen::VectorXd P;          // N or empty: the elements' normal forces, where the coupling moves them, N
   static ContactState unloaded(int n_elements);
 };
 

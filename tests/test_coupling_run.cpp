@@ -1,0 +1,124 @@
+// The coupled runs: Spence's self-similar stick zone under monotonic loading of an elastic sphere
+// on a rigid flat with friction, and for β = 0 the three couplings giving one series.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "scene_runner.hpp"
+#include "torslip/coupling/coupling.hpp"
+
+using namespace torslip;
+using namespace torslip::testing;
+
+namespace {
+
+// An elastic sphere (ν = 0.3: β = (1 − 2ν)/(2(1 − ν)) = 0.2857) on a rigid flat, P = 100 N, R = 10 mm:
+// a = 0.2137 mm. `n` cells across the Hertz radius, window 2.6 a.
+SceneConfig spence_scene(int n, double friction, const char* coupling, int steps) {
+  const double E = 70e9, nu = 0.3, R = 0.01, P = 100.0;
+  const double a = std::cbrt(3.0 * P * R * (1 - nu * nu) / (4.0 * E));
+  const double h = a / n;
+  const int cells = 2 * static_cast<int>(std::ceil(1.3 * n)) + 1;  // odd: a cell centred at the origin
+  std::ostringstream t;
+  t.precision(17);
+  t << "bodies:\n  - {E: " << E << ", nu: " << nu << "}\n  - rigid\nfriction: " << friction << "\n"
+    << "contact:\n  profile:\n    body1: {sphere: {R: " << R << "}}\n    body2: {flat: {}}\n"
+    << "    P: " << P << "\n    window: {size: [" << cells * h << ", " << cells * h << "]}\n"
+    << "grid: {h: " << h << "}\nsolver: {method: cone, operator: dense, coupling: " << coupling
+    << ", loading_steps: " << steps << "}\nhistory:\n  control: twist\n  segments:\n"
+    << "    - hold: {steps: 1}\n";
+  return parse_scene(t.str(), "spence.yaml");
+}
+
+std::vector<LoadingStep> loading(const SceneConfig& s) {
+  Simulation sim(s);
+  EXPECT_NE(sim.loading(), nullptr);
+  return sim.loading() ? sim.loading()->steps : std::vector<LoadingStep>{};
+}
+
+}  // namespace
+
+// Spence (1975): under monotonic loading the stick radius is a fixed fraction of the contact
+// radius. A load step from P_(j-1) to P_j sticks where the increment does not slip, which tends to
+// the continuous loading's stick zone as the increment's share of the load, 1/j, goes to 0. So c/a
+// of the last steps of 8 (increments of at most a fifth of the load) agree to the grid's resolution
+// (an element on a radius of n elements, 1/n, plus the increments' 1/5 of the slip annulus), and
+// the spread shrinks from 8 to 16 elements across the radius.
+TEST(Spence, StickRatioIsConstantDuringLoadingAndConverges) {
+  double previous_spread = 1.0;
+  for (int n : {8, 16}) {
+    const auto steps = loading(spence_scene(n, 0.2, "full", 8));
+    ASSERT_EQ(steps.size(), 8u);
+    double lo = 1.0, hi = 0.0;
+    for (std::size_t j = 4; j < steps.size(); ++j) {
+      lo = std::min(lo, steps[j].stick_ratio), hi = std::max(hi, steps[j].stick_ratio);
+      EXPECT_LE(steps[j].residual, 1e-10);
+      EXPECT_LT(steps[j].load_outside, 1e-9 * 100.0);
+    }
+    std::printf("[spence] beta/f = 1.43, %d cells across a: c/a %.4f .. %.4f over steps 5-8 of the loading\n",
+                n, lo, hi);
+    EXPECT_LT(hi - lo, 1.0 / n + 0.2 * (1.0 - lo)) << "self-similar to the grid's resolution";
+    EXPECT_LT(hi - lo, previous_spread);
+    EXPECT_GT(lo, 0.05);
+    EXPECT_LT(hi, 0.95);
+    previous_spread = hi - lo;
+  }
+}
+
+// The stick zone shrinks as β/f grows (less friction against the same mismatch of the surfaces'
+// tangential displacements), and goodman and full agree to the few per cent the pressure's
+// response to the tractions makes.
+TEST(Spence, StickRatioFallsWithBetaOverFriction) {
+  double previous = 1.1;
+  for (double f : {0.6, 0.2, 0.08}) {
+    const auto full = loading(spence_scene(12, f, "full", 3));
+    const auto goodman = loading(spence_scene(12, f, "goodman", 3));
+    ASSERT_FALSE(full.empty());
+    ASSERT_FALSE(goodman.empty());
+    const double c_full = full.back().stick_ratio, c_goodman = goodman.back().stick_ratio;
+    std::printf("[spence] beta/f = %.3f: c/a %.4f (full), %.4f (goodman)\n", 0.4 / 1.4 / f, c_full,
+                c_goodman);
+    EXPECT_LT(c_full, previous);
+    EXPECT_NEAR(c_full, c_goodman, 0.1);
+    previous = c_full;
+  }
+}
+
+// For β = 0 (identical bodies) the cross influence vanishes: none, goodman and full run the same
+// steps, to rounding (the normal solves are repeated, their FFT products may round differently).
+TEST(Coupling, BetaZeroGivesOneSeries) {
+  std::vector<std::vector<StepRow>> runs;
+  for (const char* c : {"none", "goodman", "full"}) {
+    std::ostringstream t;
+    t << "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n"
+      << "contact:\n  profile:\n    body1: {sphere: {R: 0.025}}\n    body2: {flat: {}}\n    P: 9600.0\n"
+      << "grid: {n: 24}\nsolver: {method: cone, operator: dense, coupling: " << c << "}\n"
+      << "history:\n  control: moment\n  segments:\n    - ramp: {to: 0.4, steps: 4}\n"
+      << "    - ramp: {to: -0.3, steps: 3}\n";
+    auto r = simulate(parse_scene(t.str(), "beta0.yaml"));
+    ASSERT_EQ(r->status, RunStatus::done) << c << ": " << r->message;
+    runs.push_back(r->rows);
+  }
+  for (std::size_t i = 0; i < runs[0].size(); ++i)
+    for (int m : {1, 2}) {
+      EXPECT_NEAR(runs[m][i].twist, runs[0][i].twist, 1e-13 * std::abs(runs[0][i].twist)) << "step " << i;
+      EXPECT_NEAR(runs[m][i].stick_area, runs[0][i].stick_area, 1e-12 * runs[0][i].stick_area + 1e-30);
+    }
+}
+
+// A prescribed pressure cannot take full coupling: an input error at the key.
+TEST(Coupling, FullIsRefusedOnAPrescribedPressure) {
+  const std::string text =
+      "bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 70.0e9, nu: 0.22}\nfriction: 0.1\n"
+      "contact:\n  hertz: {R1: 0.025, P: 9600.0}\ngrid: {n: 10}\nsolver: {coupling: full}\n"
+      "history:\n  control: moment\n  segments:\n    - ramp: {to: 1.0, steps: 1}\n";
+  try {
+    Simulation sim(parse_scene(text, "hertz.yaml"));
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hertz.yaml:8:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("solver.coupling"), std::string::npos) << e.what();
+  }
+}
