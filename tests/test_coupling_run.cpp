@@ -122,3 +122,25 @@ TEST(Coupling, FullIsRefusedOnAPrescribedPressure) {
     EXPECT_NE(std::string(e.what()).find("solver.coupling"), std::string::npos) << e.what();
   }
 }
+
+// goodman on a prescribed Hertz pressure: the loading stage sees the same tangential displacements
+// of the same pressure as on the profile contact, so its c/a agrees with the profile's to the
+// grids' resolution (an element on 12 across the radius).
+TEST(Coupling, GoodmanOnAPrescribedPressureMatchesTheProfile) {
+  const double E = 70e9, nu = 0.3;
+  std::ostringstream t;
+  t << "bodies:\n  - {E: " << E << ", nu: " << nu << "}\n  - rigid\nfriction: 0.2\n"
+    << "contact:\n  hertz: {R1: 0.01, P: 100.0}\ngrid: {n: 24}\n"
+    << "solver: {coupling: goodman, loading_steps: 8}\nhistory:\n  control: twist\n  segments:\n"
+    << "    - hold: {steps: 1}\n";
+  Simulation hertz(parse_scene(t.str(), "hertz.yaml"));
+  ASSERT_NE(hertz.loading(), nullptr);
+  EXPECT_EQ(hertz.method(), Method::cone);
+  const auto profile = loading(spence_scene(12, 0.2, "goodman", 8));
+  ASSERT_FALSE(profile.empty());
+  const double c_hertz = hertz.loading()->steps.back().stick_ratio, c_profile = profile.back().stick_ratio;
+  std::printf("[spence] goodman, beta/f = 1.43: c/a %.4f (Hertz pressure), %.4f (profile)\n", c_hertz,
+              c_profile);
+  EXPECT_NEAR(c_hertz, c_profile, 1.5 / 12);
+  EXPECT_LT(c_hertz, 0.95);
+}
