@@ -118,7 +118,9 @@ TEST(CrossBlock, IsTheIntegratedBoussinesqDisplacement) {
     const Eigen::Vector2d b = cross_block(D, p[0] * h, p[1] * h, h);
     const double ref = quadrature(ux, p[0] * h, p[1] * h, h, 1e-12 * c / h);
     EXPECT_NEAR(b.x(), ref, 1e-9 * c / h) << p[0] << ", " << p[1];
-    if (p[0] > 0.0) EXPECT_GT(b.x(), 0.0);  // outwards
+    if (p[0] > 0.0) {
+      EXPECT_GT(b.x(), 0.0);  // outwards
+    }
   }
 }
 

@@ -53,6 +53,13 @@ StepReport CoupledStepSolver::solve(const ContactState& previous, const StepTarg
   return report;
 }
 
+Eigen::VectorXd loaded_area(const ContactGrid& grid, const ContactState& state) {
+  Eigen::VectorXd area = grid.area;
+  for (int k = 0; k < grid.size(); ++k)
+    if (state.P.size() == grid.size() && !(state.P[k] > 0.0)) area[k] = 0.0;
+  return area;
+}
+
 double stick_ratio(const ContactGrid& grid, const ContactState& state) {
   double stick = 0.0, total = 0.0;
   for (int k = 0; k < grid.size(); ++k) {

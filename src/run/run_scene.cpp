@@ -157,7 +157,7 @@ auto open_output(Make make, bool from_scene, const Mark& mark, const char* key) 
 }
 
 // A profile contact's normal solve in the log: the window, the contact it found, the solve's cost.
-void print_normal_solve(std::ostream& log, const SceneConfig& scene, const ProfileContact& pc) {
+void print_normal_solve(std::ostream& log, const ProfileContact& pc) {
   const NormalSolution& n = pc.normal;
   log << std::setprecision(4) << "  normal solve: window [" << pc.window.x() << ", " << pc.window.y()
       << "] m (" << (pc.window_given ? "given" : "default") << "), " << pc.lattice.nx << " x "
@@ -190,7 +190,7 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
     log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.targets().size() << " steps, "
         << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
         << std::setprecision(3) << sim.setup_time() << " s\n";
-  if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, scene, *pc);
+  if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, *pc);
   print_coupling(log, scene, sim);
   log << "  largest moment the contact can carry: " << std::setprecision(6) << sim.max_moment() << " N*m\n";
   for (const std::string& l : left_out) log << "  left out: " << l << "\n";

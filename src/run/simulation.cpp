@@ -326,6 +326,7 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
     d.slip = &out.slip;
     d.work = &out.work;
     if (scene_.history.varying_load) d.contact_area = &load_area_;
+    if (coupled_) d.contact_area = &(load_area_ = loaded_area(grid_, state_));  // full: the contact moves
     if (on_step) on_step(d);
   }
   return RunStatus::done;

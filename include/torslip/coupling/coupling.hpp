@@ -126,6 +126,10 @@ ContactGrid coupled_grid(const SceneConfig& scene, Coupling coupling, const Cont
 LoadingStage couple_solver(const SceneConfig& scene, ContactProblem& problem, CoupledContact& contact,
                            std::unique_ptr<StepSolver>& solver);
 
+// Each element's area where it carries normal force in the state (0 elsewhere: the ring of a
+// widened grid the pressure has not reached), m².
+Eigen::VectorXd loaded_area(const ContactGrid& grid, const ContactState& state);
+
 // sqrt of the area of the elements with load that stuck in the state's last step over the area of
 // the elements with load.
 double stick_ratio(const ContactGrid& grid, const ContactState& state);
