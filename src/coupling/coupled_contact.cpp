@@ -16,7 +16,9 @@ Coupling resolved_coupling(const SceneConfig& scene) {
   const bool profile = scene.contact.profile.has_value();
   const bool dissimilar = dundurs_beta(scene.body1, scene.body2) != 0.0;
   Coupling c = s.coupling;
-  if (c == Coupling::automatic) c = profile && dissimilar ? Coupling::full : Coupling::none;
+  // auto couples only where it can: the cone method at a constant normal load.
+  const bool can = (s.method == Method::cone || s.method == Method::automatic) && !scene.history.varying_load;
+  if (c == Coupling::automatic) c = profile && dissimilar && can ? Coupling::full : Coupling::none;
   if (c == Coupling::none) return c;
   if (c == Coupling::full && !profile)
     throw InputError(s.coupling_mark, "solver.coupling",

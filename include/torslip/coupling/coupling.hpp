@@ -25,8 +25,9 @@ namespace torslip {
 struct ProfileContact;
 
 // solver.coupling as it applies to the scene: automatic is full for a profile contact of
-// dissimilar bodies (β ≠ 0), none otherwise. Throws InputError at solver.coupling for full on a
-// prescribed pressure, and for a coupling with a solver or history that cannot carry it.
+// dissimilar bodies (β ≠ 0) on the cone method at a constant load, none otherwise. Throws InputError at
+// solver.coupling for full on a prescribed pressure, and for a coupling with a solver or history that cannot
+// carry it.
 Coupling resolved_coupling(const SceneConfig& scene);
 // What the log says about the coupling ("" for identical bodies left at none).
 std::string coupling_notice(const SceneConfig& scene, Coupling coupling);
