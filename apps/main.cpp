@@ -50,6 +50,8 @@ struct BenchCommand {
   bool accuracy = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
+  std::vector<std::string> accuracy_forms = {"hertz", "profile"};
+  bool accuracy_machine_cache = false;
   bool channels = false;
 };
 
@@ -98,6 +100,15 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->delimiter(',')
       ->capture_default_str();
   c.app->add_option("--accuracy-csv", c.accuracy_csv, "its rows as CSV (for scripts/plot.py --accuracy)");
+  c.app
+      ->add_option("--accuracy-forms", c.accuracy_forms,
+                   "its forms of the scene: hertz (the pressure prescribed), "
+                   "profile (the surfaces, the pressure from the normal solve)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"hertz", "profile"}))
+      ->capture_default_str();
+  c.app->add_flag("--accuracy-machine-cache", c.accuracy_machine_cache,
+                  "its runs warm only, on the machine's own FFTW wisdom cache (for the largest grids)");
   c.app->add_flag("--channels", c.channels,
                   "only the load steps with a tangential force beside the moment, at 300 elements across");
 }
@@ -167,7 +178,12 @@ int bench_command(const BenchCommand& c) {
                   << torslip::max_grid_n << " elements across\n";
         return torslip::exit_bad_input;
       }
-    torslip::bench::accuracy_section(c.accuracy_grids, c.accuracy_csv, report);
+    std::vector<torslip::bench::TorsionForm> forms;
+    for (const std::string& f : c.accuracy_forms)
+      forms.push_back(f == "hertz" ? torslip::bench::TorsionForm::hertz
+                                   : torslip::bench::TorsionForm::profile);
+    torslip::bench::accuracy_section(c.accuracy_grids, forms, c.accuracy_csv, report,
+                                     c.accuracy_machine_cache);
     return 0;
   }
   if (c.channels) {

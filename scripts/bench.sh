@@ -2,7 +2,8 @@
 # Regenerates the benchmark tables of docs/PERFORMANCE.md (between its bench markers; with
 # --accuracy, the time-to-accuracy section between its accuracy markers, and its plot data in
 # outputs/bench_accuracy.csv for `scripts/plot.py --accuracy`; with --channels, the combined-load
-# steps between its channels markers).
+# steps between its channels markers; with --normal, the normal solve's section between its
+# normal markers).
 #   scripts/bench.sh [torslip bench options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +15,7 @@ marker=bench
 extra=()
 for a in "$@"; do
   if [ "$a" = "--channels" ]; then marker=channels; fi
+  if [ "$a" = "--normal" ]; then marker=normal; fi
   if [ "$a" = "--accuracy" ]; then
     marker=accuracy
     mkdir -p outputs
