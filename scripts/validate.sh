@@ -59,5 +59,7 @@ fi
 if [ -f docs/STABILITY.md ]; then
   { echo; echo "## Stability"; echo; echo "(From docs/STABILITY.md.)"; tail -n +2 docs/STABILITY.md | sed 's/^## /### /'; } >> "$out/extra.md"
 fi
+# Dissimilar bodies: numbers from `scripts/coupling_table.py` (about 20 minutes), kept apart.
+{ echo; cat "$out/coupling.md"; } >> "$out/extra.md"
 /usr/bin/python3 scripts/validation_report.py "$out" docs/VALIDATION.md
 echo "wrote docs/VALIDATION.md"
