@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "torslip/common/memory.hpp"
+#include "torslip/coupling/coupling.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/geometry/hertz.hpp"
@@ -70,6 +71,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   method_ = resolved_method(scene_);
+  coupling_ = resolved_coupling(scene_);
+  if (coupling_ != Coupling::none) method_ = Method::cone;  // the coupled solve runs on the 2D grid
   const Compliance compliance = pair_compliance(scene_.body1, scene_.body2);
   if (method_ == Method::axisym) {
     targets_ = expand_history(scene_.history, initial_channels(scene_));
@@ -80,7 +83,7 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
     set_up_grid(compliance);
     set_up_grid_solver(compliance);
   }
-  state_ = ContactState::unloaded(grid_.size());
+  state_ = start_state();
   if (!wear_) planned_steps_ = targets_.size();
   warnings_ = scene_warnings(scene_, grid_, targets_);
   if (auto notice = beyond_capacity(scene_, targets_, max_moment_)) warnings_.push_back(*notice);
@@ -111,6 +114,7 @@ void Simulation::set_up_rings(const Compliance& compliance) {
 void Simulation::set_up_grid(const Compliance& compliance) {
   if (scene_.contact.profile) {
     set_up_profile();
+    grid_ = coupled_grid(scene_, coupling_, grid_);
   } else {
     // A normal load that changes: the grid covers the largest contact of the whole history.
     grid_ = build_grid(largest_contact());
@@ -167,7 +171,7 @@ void Simulation::set_up_wear() {
 }
 
 void Simulation::restart() {
-  state_ = ContactState::unloaded(grid_.size());
+  state_ = start_state();
   dissipation_ = 0.0;
   cycles_done_ = 0;
   if (wear_) set_up_wear();
@@ -211,7 +215,7 @@ void Simulation::set_normal_load(double P) {
 void Simulation::set_up_grid_solver(const Compliance& compliance) {
   SolverConfig config = scene_.solver;
   // The coarse grids of the nested start keep the friction bounds they were built with.
-  if (scene_.history.varying_load) config.nested_start = false;
+  if (scene_.history.varying_load || coupling_ != Coupling::none) config.nested_start = false;
   switch (method_) {
     case Method::automatic:
     case Method::axisym:  // resolved by the constructor
@@ -224,6 +228,12 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
     case Method::paper_nlp:
       solver_ = make_paper_nlp_solver(*problem_, scene_.solver);
       break;
+  }
+  if (coupling_ != Coupling::none) {
+    coupled_ = std::make_unique<CoupledContact>(scene_, grid_, profile_.get(), coupling_);
+    loading_ = std::make_unique<LoadingStage>(couple_solver(scene_, *problem_, *coupled_, solver_));
+    max_moment_ = problem_->max_moment;
+    gross_slip_centre_ = problem_->gross_slip_centre;
   }
   if (solver_->incremental()) return;
   // A total formulation has no memory: it is right only where the load never turns back.
@@ -256,6 +266,10 @@ bool Simulation::beyond_limit_surface(std::size_t step, const StepTarget& t, std
     << state_.M << " N*m)";
   message = m.str();
   return true;
+}
+
+ContactState Simulation::start_state() const {
+  return loading_ ? loading_->state : ContactState::unloaded(grid_.size());
 }
 
 }  // namespace torslip

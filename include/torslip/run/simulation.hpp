@@ -19,6 +19,8 @@ struct ProfileContact;
 class ProfileNormal;
 class WearModel;
 struct StepSums;  // a step's solve, summed over its substeps (src/run/simulation_steps.cpp)
+class CoupledContact;
+struct LoadingStage;
 
 // How a run ended. Set-up failures are exceptions (InputError, SolverError) instead; the program
 // maps both to its exit codes (apps/exit_status.hpp, README "Exit status").
@@ -113,6 +115,10 @@ class Simulation {
   // What is doubtful about the scene, found before the first step (torslip/run/scene_checks.hpp):
   // each a "FILE:LINE:COLUMN: key 'k': ..." line; empty when nothing is.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // solver.coupling as resolved, and the normal loading stage it ran at set-up (nullptr: none; its
+  // final state is the history's start).
+  Coupling coupling() const { return coupling_; }
+  const LoadingStage* loading() const { return loading_.get(); }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
@@ -179,6 +185,10 @@ class Simulation {
   RunStatus run_target(std::size_t i, std::size_t index, bool cycle_end, StepTarget& reached,
                        const std::function<void(const StepData&)>& on_step,
                        const std::function<bool()>& interrupted, std::string& message);
+  Coupling coupling_ = Coupling::none;
+  std::unique_ptr<CoupledContact> coupled_;
+  std::unique_ptr<LoadingStage> loading_;
+  ContactState start_state() const;  // the unloaded state, or the loading stage's end
 
   // The set-up's steps, in the order the constructor takes them.
   void set_up_rings(const Compliance& compliance);
