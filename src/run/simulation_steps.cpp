@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "torslip/coupling/coupling.hpp"
 #include "torslip/normal/profile_load.hpp"
 #include "torslip/run/simulation.hpp"
 #include "torslip/wear/wear.hpp"
