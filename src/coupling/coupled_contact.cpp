@@ -129,7 +129,9 @@ Eigen::VectorXd CoupledContact::normal_forces(double P, const Eigen::VectorXd& F
     normal_iterations_ = 0;
     load_ = P;
   } else if (!reuse) {
-    const NormalSolution sol = solve_normal(*K_, gap_of(F), P, {.tolerance = 0.1 * scene_.solver.tolerance});
+    NormalOptions options;
+    options.tolerance = 0.1 * scene_.solver.tolerance;
+    const NormalSolution sol = solve_normal(*K_, gap_of(F), P, options);
     if (!sol.converged)
       throw SolverError("the coupled normal solve at P = " + std::to_string(P) + " N did not converge");
     pressure_ = sol.pressure;

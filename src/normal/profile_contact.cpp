@@ -49,7 +49,9 @@ Eigen::Vector2d default_window(const ProfileConfig& profile, double E_star) {
   for (int pass = 0; pass < 80; ++pass) {
     const WindowLattice L = coarse_lattice(W);
     const NormalOperator K(L, E_star);
-    const NormalSolution s = solve_normal(K, initial_gap(profile, L), profile.P, {.tolerance = 1e-6});
+    NormalOptions coarse;
+    coarse.tolerance = 1e-6;
+    const NormalSolution s = solve_normal(K, initial_gap(profile, L), profile.P, coarse);
     const ContactExtent e = contact_extent(L, s.pressure);
     if (e.touches()) {
       if (e.edge_x) W.x() *= 2.0;
