@@ -12,9 +12,31 @@ from .layout import FIGSIZE, map_axes, outline_segments, save, squares, suptitle
 from .run import note
 
 
+def _half_width(run):
+    x, y = run.grid["x"], run.grid["y"]
+    return 0.5 * max(x.max() - x.min(), y.max() - y.min()) + run.h
+
+
+def _moves(run, keys, scale):
+    """Whether any of the series `keys` moves beyond rounding against `scale` (its natural size
+    from the moment or twist; any non-zero value counts where the moment channel is idle)."""
+    s = run.series
+    return any(k in s and np.nanmax(np.abs(s[k])) > 1e-8 * scale for k in keys if len(s[k]))
+
+
+def tangential(run, force_only=False):
+    """A run whose x or y channel carries load: its force against the moment over the contact's
+    half-width, its displacement against the twist times it (rounding leaves ~1e-13 of either)."""
+    s, r = run.series, _half_width(run)
+    M = float(np.nanmax(np.abs(s["M"]))) if "M" in s and len(s["M"]) else 0.0
+    twist = float(np.nanmax(np.abs(s["twist"]))) if "twist" in s and len(s["twist"]) else 0.0
+    forces = _moves(run, ("Fx", "Fy"), M / r)
+    return forces if force_only else forces or _moves(run, ("dx", "dy"), twist * r)
+
+
 def plot_fretting_loop(run, outdir):
     s = run.series
-    if "Fx" not in s or not np.any(np.abs(s["Fx"]) > 0) or not np.any(np.abs(s["dx"]) > 0):
+    if "Fx" not in s or not tangential(run, force_only=True) or not np.any(np.abs(s["dx"]) > 0):
         return note(f"{run.stem}: no tangential force along x, fretting_loop skipped")
     fig, ax = plt.subplots(figsize=FIGSIZE)
     dx, Fx = np.concatenate([[0.0], s["dx"]]) * 1e6, np.concatenate([[0.0], s["Fx"]])
@@ -35,8 +57,7 @@ def plot_centre_path(run, outdir):
     moves off the contact's centre) and of the accumulated rigid motion (xc, yc), over the grid's
     outline."""
     s = run.series
-    tangential = any(k in s and np.any(np.abs(s[k]) > 0) for k in ("Fx", "Fy", "dx", "dy"))
-    if not tangential or not all(k in s for k in ("xc", "yc", "xc_step", "yc_step")):
+    if not tangential(run) or not all(k in s for k in ("xc", "yc", "xc_step", "yc_step")):
         return note(f"{run.stem}: no tangential channel or no centre series, centre_path skipped")
     fig, ax = plt.subplots(figsize=FIGSIZE)
     ax.add_collection(LineCollection(outline_segments(run), colors="0.6", linewidths=0.8))
