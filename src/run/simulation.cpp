@@ -101,7 +101,7 @@ void Simulation::set_up_rings(const Compliance& compliance) {
   operator_name_ = "none (rings)";
   max_moment_ = ring_problem_->max_moment;
   gross_slip_centre_ = rings_->centre;
-  if (scene_.history.varying_load) set_normal_load(scene_.contact.hertz->P);
+  if (scene_.history.varying_load) set_normal_load(first_load(scene_));
   if (!ring_problem_->C.allFinite() || !ring_problem_->bound.allFinite() || !std::isfinite(max_moment_) ||
       !std::isfinite(ring_problem_->rho_mean) || !(ring_problem_->rho_mean > 0.0))
     throw SolverError(
@@ -146,11 +146,7 @@ void Simulation::set_up_grid(const Compliance& compliance) {
 // The contact and its pressure from the normal solve. Where the load changes, the grid holds the
 // contact at the largest load; where the surfaces wear, every cell of the window that has a gap.
 void Simulation::set_up_profile() {
-  SceneConfig largest = scene_;
-  if (scene_.history.varying_load)
-    for (const Target& t : targets_)
-      largest.contact.profile->P = std::max(largest.contact.profile->P, t.side[side_normal]);
-  profile_ = std::make_unique<ProfileContact>(profile_contact(largest));
+  profile_ = std::make_unique<ProfileContact>(profile_contact(largest_contact()));
   grid_ = scene_.wear
               ? window_grid(profile_->lattice, initial_gap(*scene_.contact.profile, profile_->lattice),
                             profile_->normal, scene_.friction.value_or(0.0))
@@ -180,9 +176,9 @@ void Simulation::restart() {
 
 SceneConfig Simulation::largest_contact() const {
   SceneConfig largest = scene_;
-  if (scene_.history.varying_load)
-    for (const Target& t : targets_)
-      largest.contact.hertz->P = std::max(largest.contact.hertz->P, t.side[side_normal]);
+  if (!scene_.history.varying_load) return largest;
+  double& P = largest.contact.profile ? largest.contact.profile->P : largest.contact.hertz->P;
+  for (const Target& t : targets_) P = std::max(P, t.side[side_normal]);
   return largest;
 }
 
