@@ -27,6 +27,20 @@ inline std::string fixture_text(const std::string& name) {
 
 inline SceneConfig fixture_scene(const std::string& name) { return load_scene(fixture_path(name)); }
 
+// A body of modulus E (Pa) and Poisson's ratio nu, and a rigid one.
+inline BodyConfig body(double E, double nu) {
+  BodyConfig b;
+  b.E = E;
+  b.nu = nu;
+  return b;
+}
+
+inline BodyConfig rigid() {
+  BodyConfig b;
+  b.rigid = true;
+  return b;
+}
+
 // `text` with the first `from` replaced by `to`; a fixture without `from` is a broken test.
 inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

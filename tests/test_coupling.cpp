@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "adaptive_quadrature.hpp"
+#include "fixtures.hpp"
 #include "torslip/coupling/cross_influence.hpp"
 
 namespace torslip {
@@ -17,18 +18,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-BodyConfig body(double E, double nu) {
-  BodyConfig b;
-  b.E = E;
-  b.nu = nu;
-  return b;
-}
-
-BodyConfig rigid() {
-  BodyConfig b;
-  b.rigid = true;
-  return b;
-}
+using torslip::testing::body;
+using torslip::testing::rigid;
 
 TEST(Dundurs, BetaOfKnownPairs) {
   // Identical bodies and an incompressible body on a rigid one: no coupling.

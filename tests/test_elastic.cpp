@@ -10,6 +10,7 @@
 #include <random>
 
 #include "adaptive_quadrature.hpp"
+#include "fixtures.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/geometry/grid.hpp"
 
@@ -18,18 +19,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-BodyConfig body(double E, double nu) {
-  BodyConfig b;
-  b.E = E;
-  b.nu = nu;
-  return b;
-}
-
-BodyConfig rigid() {
-  BodyConfig b;
-  b.rigid = true;
-  return b;
-}
+using torslip::testing::body;
+using torslip::testing::rigid;
 
 TEST(Compliance, SumsOverTheDeformableBodies) {
   const double G = 207.0e9 / 2.6;
