@@ -1,4 +1,4 @@
-// The program's exit codes (README, "Exit status"), and the library's run status mapped to them.
+// The program's exit codes (docs/USAGE.md, "Exit status"), and the library's run status mapped to them.
 #pragma once
 #include "torslip/run/simulation.hpp"
 

@@ -140,7 +140,7 @@ def main():
             "has a full cycle. The three finest grids lie on the fitted L + C h^p, so their errors are the "
             "extrapolation's estimate of their own and the observed order between them is p; only the coarser"
             " rows test the convergence. Where the three final values do not converge monotonically with an "
-            "order in [0.1, 8] the column says `none` and the errors are left empty. README.md (\"Error "
+            "order in [0.1, 8] the column says `none` and the errors are left empty. docs/USAGE.md (\"Error "
             "against run time\") gives the seed paper's two squares as an example.\n"]
     for key, title, scene, what in studies:
         path = os.path.join(d, f"{key}_study.csv")
