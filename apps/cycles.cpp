@@ -1,70 +1,92 @@
 #include "cycles.hpp"
 
-#include <cmath>
+#include <array>
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "torslip/analysis/cycles.hpp"
 #include "torslip/analysis/run_cycles.hpp"
-#include "torslip/input/scene.hpp"
-#include "torslip/output/run_file.hpp"
 
 namespace torslip {
 namespace {
 
-// The channel the history drives: the twist under twist control, else the moment. Read from the
-// scene text the run stored; a file without it is taken as moment-controlled.
-bool twist_controlled(const RunFile& run) {
-  const auto it = run.text_attributes.find("config");
-  if (it == run.text_attributes.end()) return false;
-  try {
-    return parse_scene(it->second, run.path).history.control == Control::twist;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+using Table = std::map<std::string, std::vector<double>>;
 
 std::string default_csv_path(const std::string& run_path) {
   std::filesystem::path p(run_path);
   return (p.parent_path() / (p.stem().string() + "_cycles.csv")).string();
 }
 
-void write_table(const std::vector<CycleRow>& rows, std::ostream& out) {
-  const std::vector<std::string>& names = cycle_columns();
+// The table's columns in the documented order (those the file has), the channel as its name.
+void write_table(const Table& table, std::ostream& out) {
+  std::vector<std::string> names;
+  for (const std::string& n : cycle_columns())
+    if (table.count(n)) names.push_back(n);
+  const std::size_t rows = names.empty() ? 0 : table.at(names.front()).size();
   for (std::size_t c = 0; c < names.size(); ++c) out << (c ? "," : "") << names[c];
   out << '\n' << std::setprecision(17);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::vector<double> v = cycle_values(rows[i], i);
-    for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << v[c];
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t c = 0; c < names.size(); ++c) {
+      const double v = table.at(names[c])[i];
+      out << (c ? "," : "");
+      if (names[c] == "channel")
+        out << cycle_channel_name(static_cast<int>(v));
+      else
+        out << v;
+    }
     out << '\n';
   }
+}
+
+// "12 ranges in torsion (4 full cycles, 8 half cycles, 199 jumped cycles)", per channel.
+std::string counts(const Table& table) {
+  const std::vector<double>& count = table.at("count");
+  const auto column = [&](const char* name) { return table.count(name) ? &table.at(name) : nullptr; };
+  const std::vector<double>* channel = column("channel");
+  const std::vector<double>* jumped = column("jumped");
+  std::map<int, std::array<double, 4>> per;  // ranges, full, half, jumped cycles
+  for (std::size_t i = 0; i < count.size(); ++i) {
+    auto& n = per[channel ? static_cast<int>((*channel)[i]) : channel_torsion];
+    n[0] += 1;
+    if (jumped && (*jumped)[i] == 1.0)
+      n[3] += count[i];
+    else
+      n[count[i] == 1.0 ? 1 : 2] += 1;
+  }
+  std::ostringstream out;
+  for (const auto& [c, n] : per)
+    out << (out.tellp() > 0 ? "; " : "") << n[0] << " ranges in " << cycle_channel_name(c) << " (" << n[1]
+        << " full cycles, " << n[2] << " half cycles"
+        << (n[3] > 0 ? ", " + std::to_string(long(n[3])) + " jumped cycles" : "") << ")";
+  return per.empty() ? "no ranges" : out.str();
 }
 
 }  // namespace
 
 int run_cycles(const CyclesOptions& options, std::ostream& log, std::ostream& err) {
-  std::vector<CycleRow> rows;
+  Table table;
   try {
-    const RunFile run = read_run_file(options.run_path);
-    rows = cycle_table(loop_series(run, twist_controlled(run)));
+    table = read_cycles_group(options.run_path);
+    if (!table.count("count"))
+      throw std::runtime_error(options.run_path +
+                               ": no /cycles group (a run writes it when it ends; run the scene again)");
   } catch (const std::exception& e) {
     err << "torslip cycles: " << e.what() << '\n';
     return 1;
   }
   const std::string csv = options.csv_path.empty() ? default_csv_path(options.run_path) : options.csv_path;
   std::ofstream out(csv);
-  if (out) write_table(rows, out);
+  if (out) write_table(table, out);
   if (!out) {
     err << "torslip cycles: cannot write " << csv << '\n';
     return 1;
   }
-  double full = 0.0, half = 0.0;
-  for (const CycleRow& r : rows) (r.cycle.count == 1.0 ? full : half) += 1.0;
-  log << "torslip cycles: " << rows.size() << " ranges (" << full << " full cycles, " << half
-      << " half cycles) from " << options.run_path << "; wrote " << csv << '\n';
+  log << "torslip cycles: " << counts(table) << " from " << options.run_path << "; wrote " << csv << '\n';
   return 0;
 }
 

@@ -1,4 +1,4 @@
-// `torslip cycles RUN.h5 [-o FILE.csv]`: the rainflow cycles of a run's recorded history.
+// `torslip cycles RUN.h5 [-o FILE.csv]`: the rainflow cycle table of a run (its /cycles group) as CSV.
 #pragma once
 #include <ostream>
 #include <string>
@@ -10,8 +10,8 @@ struct CyclesOptions {
   std::string csv_path;  // empty: RUN_cycles.csv beside the run's file
 };
 
-// Writes one row per counted cycle; returns 0, or 1 with a message on err when the file cannot
-// be read or written.
+// Writes one row per counted range; returns 0, or 1 with a message on err when the file cannot
+// be read, has no /cycles group, or the CSV cannot be written.
 int run_cycles(const CyclesOptions& options, std::ostream& log, std::ostream& err);
 
 }  // namespace torslip

@@ -157,6 +157,8 @@ def _rainflow_energies(run):
     if not c or "count" not in c:
         return None
     full = c["count"] == 1.0
+    if "channel" in c:  # the torsion channel's counted loops, not the cycles a wear jump stood for
+        full &= (c["channel"] == 0) & (c["jumped"] == 0)
     if not full.any():
         return None
     return 0.5 * c["moment_range"][full], c["energy"][full]

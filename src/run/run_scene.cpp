@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "loop_samples.hpp"
 #include "run_file_groups.hpp"
 #include "run_report.hpp"
 #include "torslip/analysis/run_cycles.hpp"
@@ -212,7 +213,9 @@ class StepRecorder {
         size_(std::sqrt(total_area_)),
         traction_(2 * grid.size()),
         // A square element's force is spread over its whole square; a ring's all round its annulus.
-        traction_area_(rings ? grid.area : Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)) {}
+        traction_area_(rings ? grid.area : Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)) {
+    loops_.append(start_loop_sample(scene, grid));
+  }
 
   void operator()(const StepData& d) {
     const ContactState& state = *d.state;
@@ -221,6 +224,7 @@ class StepRecorder {
     if (times_) row.push_back(d.target.time);
     if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
     append_channels(d, row);
+    loops_.append(step_loop_sample(d, load(d), stick_fraction_));
     if (profile_) row.insert(row.end(), {profile_->normal.approach, profile_->normal.contact_area});
     if (d.wear)
       row.insert(row.end(), {double(d.cycle), double(d.jump), d.wear->volume(), d.wear->max_depth()});
@@ -238,6 +242,7 @@ class StepRecorder {
 
   double dissipation() const { return dissipation_; }  // cumulative, J, at the last step recorded
   std::size_t steps() const { return steps_; }         // steps recorded
+  const LoopSeries& loops() const { return loops_; }   // the cycle table's samples, start included
 
  private:
   // One value per column of series_columns, in order.
@@ -262,6 +267,7 @@ class StepRecorder {
         stick_area[grid_.region[k]] += area[k];
         stick_total += area[k];
       }
+    stick_fraction_ = stick_total / total_area;
     std::vector<double> row = {double(d.index),
                                double(d.target.segment),
                                state.M,
@@ -272,7 +278,7 @@ class StepRecorder {
                                yc,
                                xs,
                                ys,
-                               stick_total / total_area};
+                               stick_fraction_};
     for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / region_area[r]);
     row.insert(row.end(), {d.dissipation, double(d.iterations), double(d.substeps), d.residual, d.wall_time});
     return row;
@@ -298,11 +304,16 @@ class StepRecorder {
     return f;
   }
 
+  // The normal load at the end of the step, N.
+  double load(const StepData& d) const {
+    return scene_.contact.hertz || scene_.history.varying_load ? d.target.side[side_normal] : grid_.P.sum();
+  }
+
   // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
   void append_channels(const StepData& d, std::vector<double>& row) const {
     const ContactState& state = *d.state;
     const auto& hertz = scene_.contact.hertz;
-    const double P = hertz || scene_.history.varying_load ? d.target.side[side_normal] : grid_.P.sum();
+    const double P = load(d);
     row.insert(row.end(), {state.Fx, state.Fy, P});
     if (hertz) row.push_back(hertz_spheres(scene_.body1, scene_.body2, hertz->R1, hertz->R2, P).a);
   }
@@ -320,8 +331,9 @@ class StepRecorder {
   Eigen::VectorXd traction_;
   const Eigen::VectorXd traction_area_;      // m², what each element's force is divided by
   Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
-  double max_twist_ = 0.0, dissipation_ = 0.0;
+  double max_twist_ = 0.0, dissipation_ = 0.0, stick_fraction_ = 1.0;
   std::size_t steps_ = 0;
+  LoopSeries loops_;
 };
 
 // How the run ended, into the HDF5 file's attributes; then both files are closed.
@@ -438,6 +450,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
     try {
       close_files(*hdf5, *csv_rec, dynamic_cast<const SolverError*>(&e) ? "solver_failed" : "error",
                   e.what());
+      write_cycles_group(h5, cycle_table(record.loops()));
     } catch (...) {
     }
     throw;
@@ -450,7 +463,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   // The torsion references hold without a tangential load or a changing normal load only.
   if (!scene.history.tangential && !scene.history.varying_load)
     write_reference_group(h5, scene, sim.targets());
-  write_cycles_group(h5, scene.history.control == Control::twist);
+  write_cycles_group(h5, cycle_table(record.loops()));
   if (status != RunStatus::done) {
     err << "torslip: " << message << "\n";
     return status;
