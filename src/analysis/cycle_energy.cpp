@@ -28,12 +28,10 @@ double channel_work(const LoopSeries& s, int c, std::size_t i) {
 // none does work, a move of P alone); where none moves, every driven channel by its work; where
 // none does work either, as in the step before.
 std::array<double, n_cycle_channels> step_weights(const LoopSeries& s, std::size_t i,
+                                                  const std::array<bool, n_cycle_channels>& driven,
                                                   const std::array<double, n_cycle_channels>& before) {
-  std::array<bool, n_cycle_channels> driven{}, moving{};
-  for (int c = 0; c < n_cycle_channels; ++c) {
-    driven[c] = s.driven(c);
-    moving[c] = driven[c] && s.drive[c][i] != s.drive[c][i - 1];
-  }
+  std::array<bool, n_cycle_channels> moving{};
+  for (int c = 0; c < n_cycle_channels; ++c) moving[c] = driven[c] && s.drive[c][i] != s.drive[c][i - 1];
   const bool any_moving = std::find(moving.begin(), moving.end(), true) != moving.end();
   const std::array<bool, n_cycle_channels>& set = any_moving ? moving : driven;
   std::array<double, n_cycle_channels> w{};
@@ -75,11 +73,12 @@ std::array<std::vector<double>, n_cycle_channels> channel_shares(const LoopSerie
   std::array<std::vector<double>, n_cycle_channels> share;
   for (auto& v : share) v.assign(s.size(), 0.0);
   std::array<double, n_cycle_channels> w{};
+  std::array<bool, n_cycle_channels> driven{};
   int counted = 0;
-  for (int c = 0; c < n_cycle_channels; ++c) counted += s.driven(c) ? 1 : 0;
-  for (int c = 0; c < n_cycle_channels; ++c) w[c] = s.driven(c) ? 1.0 / counted : 0.0;
+  for (int c = 0; c < n_cycle_channels; ++c) counted += (driven[c] = s.driven(c)) ? 1 : 0;
+  for (int c = 0; c < n_cycle_channels; ++c) w[c] = driven[c] ? 1.0 / counted : 0.0;
   for (std::size_t i = 1; i < s.size(); ++i) {
-    w = step_weights(s, i, w);
+    w = step_weights(s, i, driven, w);
     for (int c = 0; c < n_cycle_channels; ++c) share[c][i] = w[c] * increment[i];
   }
   return share;
