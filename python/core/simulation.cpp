@@ -1,10 +1,15 @@
-// The Simulation driven one step at a time from Python: the caller gives each target (a moment or
-// a twist), the library solves the step with the GIL released, and the state comes back as numpy
-// arrays (copies: the next step replaces the library's own).
+// The Simulation driven one step at a time from Python: the caller gives each target (every
+// channel: torsion, x, y, P), the library solves the step with the GIL released, and the step's row
+// of the series (the columns of the program's files, computed by the same code) and the state come
+// back (numpy copies: the next step replaces the library's own).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <functional>
+#include <memory>
+
 #include "bindings.hpp"
+#include "torslip/run/series.hpp"
 #include "torslip/run/simulation.hpp"
 
 namespace py = pybind11;
@@ -64,52 +69,117 @@ py::dict grid_arrays(const Simulation& sim) {
   return d;
 }
 
-// One step to `value`: the step's numbers, its status and, when it did not finish, why.
-py::dict step(Simulation& sim, double value, int segment) {
+// A Simulation and the series row of its steps (which refers to it: neither moves).
+struct Driven {
+  explicit Driven(const SceneConfig& scene) : sim(scene), row(sim), columns(series_columns(sim)) {}
+  Simulation sim;
+  SeriesRow row;
+  std::vector<Column> columns;
+};
+
+// The channels' words, in the order torsion, x, y, P: the keys of a channel map (docs/SCENE.md).
+std::vector<std::string> channel_names(const HistoryConfig& h) {
+  return {h.control == Control::moment ? "M" : "twist", h.x == Drive::force ? "Fx" : "dx",
+          h.y == Drive::force ? "Fy" : "dy", "P"};
+}
+
+py::array_t<double> column(const std::vector<Target>& targets,
+                           const std::function<double(const Target&)>& of) {
+  py::array_t<double> a(static_cast<py::ssize_t>(targets.size()));
+  for (std::size_t i = 0; i < targets.size(); ++i) a.mutable_data()[i] = of(targets[i]);
+  return a;
+}
+
+// The history's targets as run() steps them, channel by channel: name -> array, with `segment`
+// and `time` (NaN without a history file's times).
+py::dict history_targets(const Simulation& sim) {
+  const std::vector<Target>& t = sim.targets();
+  const std::vector<std::string> names = channel_names(sim.scene().history);
+  py::dict d;
+  d[names[0].c_str()] = column(t, [](const Target& x) { return x.value; });
+  d[names[1].c_str()] = column(t, [](const Target& x) { return x.side[side_x]; });
+  d[names[2].c_str()] = column(t, [](const Target& x) { return x.side[side_y]; });
+  d[names[3].c_str()] = column(t, [](const Target& x) { return x.side[side_normal]; });
+  py::array_t<int> segments(static_cast<py::ssize_t>(t.size()));
+  for (std::size_t i = 0; i < t.size(); ++i) segments.mutable_data()[i] = t[i].segment;
+  d["segment"] = segments;
+  d["time"] = column(t, [](const Target& x) { return x.time; });
+  return d;
+}
+
+// One step to the target (value, x, y, P): its status, why when it did not finish, and else the
+// step's row of the series (column -> value) and its rigid-motion increment.
+py::dict step(Driven& dr, double value, double x, double y, double P, int segment, double time) {
+  Target target{value, segment, {x, y, P}, time};
   DrivenStep s;
+  std::vector<double> row;
   {
     py::gil_scoped_release release;
-    s = sim.step(Target{value, segment});
+    s = dr.sim.step(target);
+    if (s.status == RunStatus::done) row = dr.row(s.data);
   }
   py::dict d;
   d["status"] = status_name(s.status);
   d["message"] = s.message;
-  d["target"] = value;
   if (s.status != RunStatus::done) return d;
-  const StepData& data = s.data;
-  d["step"] = data.index;
-  d["segment"] = segment;
-  d["M"] = data.state->M;
-  d["motion"] = motion(data.state->motion);
-  d["increment"] = motion(data.increment);
-  d["iterations"] = data.iterations;
-  d["linear_iterations"] = data.linear_iterations;
-  d["substeps"] = data.substeps;
-  d["residual"] = data.residual;
-  d["dissipation"] = data.dissipation;
-  d["wall_time"] = data.wall_time;
+  py::dict series;
+  for (std::size_t i = 0; i < row.size(); ++i)
+    if (dr.columns[i].integer)
+      series[dr.columns[i].name.c_str()] = static_cast<long long>(row[i]);
+    else
+      series[dr.columns[i].name.c_str()] = row[i];
+  d["series"] = series;
+  d["increment"] = motion(s.data.increment);
+  d["linear_iterations"] = s.data.linear_iterations;
   return d;
 }
 
 }  // namespace
 
 void bind_simulation(py::module_& m) {
-  py::class_<Simulation>(m, "Simulation")
+  py::class_<Driven>(m, "Simulation")
       .def(py::init<const SceneConfig&>(), py::arg("scene"), py::call_guard<py::gil_scoped_release>())
-      .def("step", &step, py::arg("value"), py::arg("segment") = 0)
-      .def("reset", &Simulation::reset)
-      .def_property_readonly("forces", [](const Simulation& s) { return pairs(s.state().F); })
-      .def_property_readonly("slip_increment", [](const Simulation& s) { return pairs(s.state().s); })
-      .def_property_readonly("slip", [](const Simulation& s) { return copy(s.state().slip); })
-      .def_property_readonly("motion", [](const Simulation& s) { return motion(s.state().motion); })
-      .def_property_readonly("M", [](const Simulation& s) { return s.state().M; })
-      .def_property_readonly("grid", &grid_arrays)
-      .def_property_readonly("rings", [](const Simulation& s) { return s.method() == Method::axisym; })
-      .def_property_readonly("max_moment", &Simulation::max_moment)
-      .def_property_readonly("warnings", &Simulation::warnings)
-      .def_property_readonly("solver", [](const Simulation& s) { return s.solver().name(); })
-      .def_property_readonly("operator", &Simulation::operator_name)
-      .def_property_readonly("setup_time", &Simulation::setup_time);
+      .def("step", &step, py::arg("value"), py::arg("x"), py::arg("y"), py::arg("P"), py::arg("segment"),
+           py::arg("time"))
+      .def("reset",
+           [](Driven& d) {
+             d.sim.reset();
+             d.row.reset();
+           })
+      .def_property_readonly("targets", [](const Driven& d) { return history_targets(d.sim); })
+      .def_property_readonly("channels", [](const Driven& d) { return channel_names(d.sim.scene().history); })
+      .def_property_readonly("columns",
+                             [](const Driven& d) {
+                               std::vector<std::string> names;
+                               for (const Column& c : d.columns) names.push_back(c.name);
+                               return names;
+                             })
+      .def_property_readonly("varying_load",
+                             [](const Driven& d) { return d.sim.scene().history.varying_load; })
+      .def_property_readonly("start_load",
+                             [](const Driven& d) {
+                               // P before the first step, as the history starts it (docs/SCENE.md).
+                               const ContactConfig& c = d.sim.scene().contact;
+                               return c.hertz ? c.hertz->P : c.profile ? c.profile->P : 0.0;
+                             })
+      .def_property_readonly("cycle_segment", [](const Driven& d) { return d.sim.cycle_segment(); })
+      .def_property_readonly("stepped_cycle", [](const Driven& d) { return d.sim.stepped_cycle(); })
+      .def_property_readonly("cycles_total", [](const Driven& d) { return d.sim.cycles_total(); })
+      .def_property_readonly("cycles_reached", [](const Driven& d) { return d.sim.cycles_reached(); })
+      .def_property_readonly("forces", [](const Driven& d) { return pairs(d.sim.state().F); })
+      .def_property_readonly("slip_increment", [](const Driven& d) { return pairs(d.sim.state().s); })
+      .def_property_readonly("slip", [](const Driven& d) { return copy(d.sim.state().slip); })
+      .def_property_readonly("motion", [](const Driven& d) { return motion(d.sim.state().motion); })
+      .def_property_readonly("M", [](const Driven& d) { return d.sim.state().M; })
+      .def_property_readonly("Fx", [](const Driven& d) { return d.sim.state().Fx; })
+      .def_property_readonly("Fy", [](const Driven& d) { return d.sim.state().Fy; })
+      .def_property_readonly("grid", [](const Driven& d) { return grid_arrays(d.sim); })
+      .def_property_readonly("rings", [](const Driven& d) { return d.sim.method() == Method::axisym; })
+      .def_property_readonly("max_moment", [](const Driven& d) { return d.sim.max_moment(); })
+      .def_property_readonly("warnings", [](const Driven& d) { return d.sim.warnings(); })
+      .def_property_readonly("solver", [](const Driven& d) { return d.sim.solver().name(); })
+      .def_property_readonly("operator", [](const Driven& d) { return d.sim.operator_name(); })
+      .def_property_readonly("setup_time", [](const Driven& d) { return d.sim.setup_time(); });
 }
 
 }  // namespace torslip::python

@@ -74,14 +74,17 @@ def _steps_in(csv_path):
 class StepReport:
     """One step driven by Simulation.step.
 
-    status is 'done', 'gross_slip' (moment control: a target at or beyond the largest moment the
-    contact carries) or 'solver_failed'; when it is not 'done' the state is left as it was and
-    message says why, and the numbers are NaN.
+    status is 'done', 'gross_slip' (a target beyond what the contact carries: a moment at or
+    beyond the largest under moment control, loads outside the limit surface under force control)
+    or 'solver_failed'; when it is not 'done' the state is left as it was, message says why, and
+    the numbers are NaN. ``series`` holds the step's row of the program's series, every column of
+    its CSV in order (docs/OUTPUT.md, "The series"); each column is also an attribute
+    (``report.Fx``, ``report.P``, ``report.xc``, ``report.cycle``, ...).
     """
 
     status: str
     message: str
-    target: float
+    target: dict
     step: int = -1
     segment: int = 0
     M: float = float("nan")
@@ -97,29 +100,54 @@ class StepReport:
     wall_time: float = 0.0
     stick_fraction: float = float("nan")
     gross_slip: bool = False
+    series: dict = field(default_factory=dict)
 
     @property
     def ok(self):
         return self.status == "done"
 
+    def __getattr__(self, name):
+        # Only reached for names the dataclass does not define: the series' other columns.
+        series = self.__dict__.get("series", {})
+        if name in series:
+            return series[name]
+        raise AttributeError(f"StepReport has no {name!r} (its series: {', '.join(series) or 'none, the step failed'})")
+
 
 class Simulation:
-    """A scene set up to be driven one target at a time (a moment in N*m or a twist in rad, as the
-    scene's history.control says) from the unloaded state; the scene's own history is ``targets``.
+    """A scene set up to be driven one target at a time from the unloaded state (docs/PYTHON.md).
+
+    ``targets`` is the scene's own history, one channel map per step (the torsion channel ``M`` or
+    ``twist`` as the history's control says, ``Fx``/``dx``, ``Fy``/``dy``, ``P``, and ``segment``);
+    ``history()`` yields them in the order ``torslip run`` steps them (a wear scene's stepped cycles
+    repeated until the cycles its jumps reach). ``step(target)`` takes a number (the torsion
+    channel, the others holding their values) or a channel map.
 
     The state after the last step: ``forces`` (elements x 2, N), ``traction`` (elements x 2, Pa),
     ``slip`` (bool per element: slipped in the last step), ``stick``, ``slip_increment``
-    (elements x 2, m), ``M``, ``twist``, ``dx``, ``dy``; ``grid`` holds the elements' arrays.
-    Every array is a copy.
+    (elements x 2, m), ``M``, ``twist``, ``dx``, ``dy``, ``Fx``, ``Fy``; ``grid`` holds the
+    elements' arrays. Every array is a copy.
     """
 
     def __init__(self, scene):
         self.scene = load_scene(scene)
         self._sim = _core.Simulation(self.scene)
-        self.targets, self.segments = _core.targets(self.scene)
+        self.channels = list(self._sim.channels)  # torsion, x, y, P
+        self.columns = list(self._sim.columns)
+        self._times = "time" in self.columns
+        t = self._sim.targets
+        self.segments = t["segment"]
+        keys = self.channels + ["segment"] + (["time"] if self._times else [])
+        columns = [t[k] for k in keys]
+        self.targets = [{k: c[i].item() for k, c in zip(keys, columns)} for i in range(len(self.segments))]
         self.grid = self._sim.grid
         # A square element's force is spread over its whole square, a ring's over its annulus.
         self._traction_area = self.grid["area"] if self._sim.rings else np.full(len(self.grid["x"]), self.grid["h"] ** 2)
+        self._start()
+
+    def _start(self):
+        self._last = dict(zip(self.channels, (0.0, 0.0, 0.0, self._sim.start_load)), segment=0)
+        self._stopped = False
 
     control = property(lambda self: self.scene.control)
     max_moment = property(lambda self: self._sim.max_moment, doc="largest moment the contact carries, N*m")
@@ -130,9 +158,12 @@ class Simulation:
     slip = property(lambda self: self._sim.slip.astype(bool))
     stick = property(lambda self: ~self.slip)
     M = property(lambda self: self._sim.M)
+    Fx = property(lambda self: self._sim.Fx)
+    Fy = property(lambda self: self._sim.Fy)
     twist = property(lambda self: self._sim.motion["twist"])
     dx = property(lambda self: self._sim.motion["dx"])
     dy = property(lambda self: self._sim.motion["dy"])
+    cycles = property(lambda self: self._sim.cycles_reached, doc="wear: the cycles reached, those jumped over counted")
 
     @property
     def traction(self):
@@ -143,24 +174,77 @@ class Simulation:
         area = self.grid["area"]
         return float(area[~self.slip].sum() / area.sum())
 
-    def step(self, target, segment=0):
-        """Solves one step from the current state to ``target``; the GIL is released meanwhile."""
-        d = self._sim.step(float(target), int(segment))
-        report = StepReport(d["status"], d["message"], d["target"])
+    def history(self):
+        """The scene's targets in the order ``torslip run`` steps them, to be given to step() one by
+        one. Without wear they are ``targets``; with wear the cycle segment's stepped cycle (its first
+        ``stepped_cycle`` targets) comes again after each jump until the jumps reach the scene's
+        cycles. Stops after a step that did not finish."""
+        i, segment = 0, self._sim.cycle_segment
+        while i < len(self.targets) and not self._stopped:
+            if self.targets[i]["segment"] != segment:
+                yield self.targets[i]
+                i += 1
+                continue
+            block = self.targets[i : i + self._sim.stepped_cycle]
+            while self._sim.cycles_reached < self._sim.cycles_total and not self._stopped:
+                for target in block:
+                    if self._stopped:
+                        return
+                    yield target
+            i += len(block)
+
+    def _target(self, target, segment):
+        """The full target: a number is the torsion channel, a map names channels; the others hold."""
+        full = dict(self._last)
+        if isinstance(target, dict):
+            allowed = set(self.channels) | {"segment", "time"}
+            unknown = sorted(set(target) - allowed)
+            if unknown:
+                raise KeyError(f"step: unknown channel {', '.join(map(repr, unknown))}: this scene's channels are "
+                               f"{', '.join(self.channels)} (as its history.control says), with segment and time")
+            full.update(target)
+        else:
+            full[self.channels[0]] = float(target)
+        if segment is not None:
+            full["segment"] = int(segment)
+        self._refuse_unsolvable(full)
+        return full
+
+    def _refuse_unsolvable(self, full):
+        x, y, P = self.channels[1:]
+        if self._sim.rings and (full[x] != 0.0 or full[y] != 0.0 or self.channels[1:3] != ["Fx", "Fy"]):
+            raise ValueError(f"step: {x} and {y} need the 2D grid: this scene is solved in rings, which carry the "
+                             "moment alone (solver.method cone, or a tangential channel in the scene's history)")
+        if not self._sim.varying_load and full[P] != self._last[P]:
+            raise ValueError(f"step: P = {full[P]!r}: this scene's history does not change the normal load (its grid "
+                             f"and friction bounds are those of P = {self._last[P]!r}); a P channel in its history does")
+
+    def step(self, target, segment=None):
+        """Solves one step from the current state to ``target``: a number (the torsion channel, a
+        moment in N*m or a twist in rad as the scene's control says) or a channel map (``{"M": 0.1,
+        "Fx": 30.0}``, keys from ``channels``, and optionally ``segment`` and ``time``); the channels it
+        does not name hold their values. The GIL is released meanwhile."""
+        full = self._target(target, segment)
+        x, y, P = self.channels[1:]
+        d = self._sim.step(full[self.channels[0]], full[x], full[y], full[P], full["segment"], full.get("time", float("nan")))
+        report = StepReport(d["status"], d["message"], full)
         if not report.ok:
+            self._stopped = True
             return report
-        for key in ("step", "segment", "M", "iterations", "linear_iterations", "substeps", "residual"):
-            setattr(report, key, d[key])
-        report.dissipation, report.wall_time, report.increment = d["dissipation"], d["wall_time"], d["increment"]
-        report.twist, report.dx, report.dy = (d["motion"][k] for k in ("twist", "dx", "dy"))
-        slip = self.slip
-        report.stick_fraction = float(self.grid["area"][~slip].sum() / self.grid["area"].sum())
-        report.gross_slip = bool(slip.all())
+        self._last = {k: v for k, v in full.items() if k != "time"}
+        self._stopped = False
+        row = d["series"]
+        for key in ("step", "segment", "M", "twist", "dx", "dy", "iterations", "substeps", "residual", "dissipation",
+                    "wall_time", "stick_fraction"):
+            setattr(report, key, row[key])
+        report.series, report.increment, report.linear_iterations = row, d["increment"], d["linear_iterations"]
+        report.gross_slip = bool(self._sim.slip.all())
         return report
 
     def reset(self):
         """Back to the unloaded state; the next step is step 0."""
         self._sim.reset()
+        self._start()
 
     def __repr__(self):
         return f"<torslip.Simulation {self.scene.title or self.scene.path}: {len(self.grid['x'])} elements>"

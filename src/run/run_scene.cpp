@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -18,18 +17,16 @@
 #include "run_file_groups.hpp"
 #include "run_report.hpp"
 #include "torslip/analysis/run_cycles.hpp"
-#include "torslip/geometry/hertz.hpp"
 #include "torslip/normal/profile_contact.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/reference/scene_reference.hpp"
+#include "torslip/run/series.hpp"
 #include "torslip/solvers/axisym.hpp"
 #include "torslip/wear/wear.hpp"
 
 namespace torslip {
 
 namespace {
-
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
@@ -40,44 +37,6 @@ std::string output_path(const std::string& option, const std::string& from_scene
   if (!from_scene.empty()) return from_scene;
   std::filesystem::path p(scene.path.empty() ? "scene" : scene.path);
   return (std::filesystem::path("outputs") / p.stem()).string() + ext;
-}
-
-// The series of both files, one value per step (docs/OUTPUT.md); time where a history file gives
-// times, gross_slip under twist control; the load channels Fx, Fy, P (and a Hertz contact's
-// radius) last, so that the other columns keep their places; a profile contact's approach and
-// contact area after them.
-std::vector<Column> series_columns(int n_regions, Control control, bool times, bool hertz, bool profile,
-                                   bool wear) {
-  std::vector<Column> columns = {{"step", true, "1"},
-                                 {"segment", true, "1"},
-                                 {"M", false, "N*m"},
-                                 {"twist", false, "rad"},
-                                 {"dx", false, "m"},
-                                 {"dy", false, "m"},
-                                 {"xc", false, "m"},
-                                 {"yc", false, "m"},
-                                 {"xc_step", false, "m"},
-                                 {"yc_step", false, "m"},
-                                 {"stick_fraction", false, "1"}};
-  for (int r = 0; r < n_regions; ++r) columns.push_back({"stick_fraction_" + std::to_string(r), false, "1"});
-  columns.push_back({"dissipation", false, "J"});
-  columns.push_back({"iterations", true, "1"});
-  columns.push_back({"substeps", true, "1"});
-  columns.push_back({"residual", false, "1"});
-  columns.push_back({"wall_time", false, "s"});
-  if (times) columns.push_back({"time", false, "s"});
-  if (control == Control::twist) columns.push_back({"gross_slip", true, "1"});
-  columns.push_back({"Fx", false, "N"});
-  columns.push_back({"Fy", false, "N"});
-  columns.push_back({"P", false, "N"});
-  if (hertz) columns.push_back({"contact_radius", false, "m"});
-  if (profile) columns.insert(columns.end(), {{"approach", false, "m"}, {"contact_area", false, "m^2"}});
-  if (wear)
-    columns.insert(columns.end(), {{"cycle", true, "1"},
-                                   {"jump", true, "1"},
-                                   {"wear_volume", false, "m^3"},
-                                   {"wear_depth_max", false, "m"}});
-  return columns;
 }
 
 // What this run leaves out because its scene does not need it (the log says it too).
@@ -182,52 +141,32 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
   for (const std::string& l : left_out) log << "  left out: " << l << "\n";
 }
 
-// Centre of rotation: where the rigid motion's displacement vanishes; undefined (NaN) when the
-// rotation is zero against the largest twist seen so far, or so small that the centre lies more
-// than 1e9 contact sizes away (a translation under a tangential load, rounding in its twist).
-void rotation_centre(const RigidMotion& m, double max_twist, double size, double& xc, double& yc) {
-  if (std::abs(m.twist) > 1e-12 * max_twist && m.twist != 0.0 &&
-      std::abs(m.twist) * size > 1e-9 * std::hypot(m.dx, m.dy)) {
-    xc = 0.0 - m.dy / m.twist;  // 0.0 − : an exact zero prints as 0, not −0
-    yc = m.dx / m.twist;
-  } else {
-    xc = yc = nan;
-  }
-}
-
 // Turns each finished step into one row of the series (and the fields asked for), appends it to
 // both files and tells the report.
 class StepRecorder {
  public:
-  StepRecorder(const SceneConfig& scene, const ContactGrid& grid, bool rings, const ProfileContact* profile,
-               Hdf5Recorder& hdf5, CsvRecorder& csv, RunReport& report)
-      : scene_(scene),
-        profile_(profile),
-        grid_(grid),
+  StepRecorder(const Simulation& sim, Hdf5Recorder& hdf5, CsvRecorder& csv, RunReport& report)
+      : scene_(sim.scene()),
+        grid_(sim.grid()),
         hdf5_(hdf5),
         csv_(csv),
         report_(report),
-        times_(history_has_times(scene.history)),
-        n_regions_(static_cast<int>(grid.region_area.size())),
-        total_area_(grid.area.sum()),
-        size_(std::sqrt(total_area_)),
-        traction_(2 * grid.size()),
+        series_row_(sim),
+        traction_(2 * grid_.size()),
         // A square element's force is spread over its whole square; a ring's all round its annulus.
-        traction_area_(rings ? grid.area : Eigen::VectorXd::Constant(grid.size(), grid.h * grid.h)) {
-    loops_.append(start_loop_sample(scene, grid));
+        traction_area_(sim.method() == Method::axisym
+                           ? grid_.area
+                           : Eigen::VectorXd::Constant(grid_.size(), grid_.h * grid_.h)),
+        load_column_(column_index(series_columns(sim), "P")) {
+    loops_.append(start_loop_sample(scene_, grid_));
   }
 
   void operator()(const StepData& d) {
     const ContactState& state = *d.state;
     const bool gross_slip = every_element_slips(state);
-    std::vector<double> row = series_row(d);
-    if (times_) row.push_back(d.target.time);
-    if (scene_.history.control == Control::twist) row.push_back(gross_slip ? 1.0 : 0.0);
-    append_channels(d, row);
-    loops_.append(step_loop_sample(d, load(d), stick_fraction_));
-    if (profile_) row.insert(row.end(), {profile_->normal.approach, profile_->normal.contact_area});
-    if (d.wear)
-      row.insert(row.end(), {double(d.cycle), double(d.jump), d.wear->volume(), d.wear->max_depth()});
+    const std::vector<double> row = series_row_(d);
+    dissipation_ = d.dissipation;
+    loops_.append(step_loop_sample(d, row[load_column_], row[stick_fraction_column]));
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
@@ -245,45 +184,6 @@ class StepRecorder {
   const LoopSeries& loops() const { return loops_; }   // the cycle table's samples, start included
 
  private:
-  // One value per column of series_columns, in order.
-  std::vector<double> series_row(const StepData& d) {
-    const ContactState& state = *d.state;
-    max_twist_ = std::max(max_twist_, std::abs(state.motion.twist));
-    dissipation_ = d.dissipation;
-    double xc, yc, xs, ys;
-    rotation_centre(state.motion, max_twist_, size_, xc, yc);
-    rotation_centre(d.increment, max_twist_, size_, xs, ys);
-    std::vector<double> stick_area(n_regions_, 0.0), region_area = grid_.region_area;
-    double stick_total = 0.0, total_area = total_area_;
-    // Under a normal load that changes, over the contact at the step's load.
-    const Eigen::VectorXd& area = d.contact_area ? *d.contact_area : grid_.area;
-    if (d.contact_area) {
-      total_area = area.sum();
-      std::fill(region_area.begin(), region_area.end(), 0.0);
-      for (int k = 0; k < grid_.size(); ++k) region_area[grid_.region[k]] += area[k];
-    }
-    for (int k = 0; k < grid_.size(); ++k)
-      if (!state.slip[k]) {
-        stick_area[grid_.region[k]] += area[k];
-        stick_total += area[k];
-      }
-    stick_fraction_ = stick_total / total_area;
-    std::vector<double> row = {double(d.index),
-                               double(d.target.segment),
-                               state.M,
-                               state.motion.twist,
-                               state.motion.dx,
-                               state.motion.dy,
-                               xc,
-                               yc,
-                               xs,
-                               ys,
-                               stick_fraction_};
-    for (int r = 0; r < n_regions_; ++r) row.push_back(stick_area[r] / region_area[r]);
-    row.insert(row.end(), {d.dissipation, double(d.iterations), double(d.substeps), d.residual, d.wall_time});
-    return row;
-  }
-
   // The slip fields asked for: the step's slip, and the running sums of its magnitude and of
   // the frictional work per unit area (the element's square, as for the traction).
   SlipFields slip_fields(const StepData& d) {
@@ -304,36 +204,22 @@ class StepRecorder {
     return f;
   }
 
-  // The normal load at the end of the step, N.
-  double load(const StepData& d) const {
-    return scene_.contact.hertz || scene_.history.varying_load ? d.target.side[side_normal] : grid_.P.sum();
-  }
-
-  // Fx, Fy, P and (Hertz) the contact radius at the end of the step.
-  void append_channels(const StepData& d, std::vector<double>& row) const {
-    const ContactState& state = *d.state;
-    const auto& hertz = scene_.contact.hertz;
-    const double P = load(d);
-    row.insert(row.end(), {state.Fx, state.Fy, P});
-    if (hertz) row.push_back(hertz_spheres(scene_.body1, scene_.body2, hertz->R1, hertz->R2, P).a);
-  }
-
   const SceneConfig& scene_;
-  const ProfileContact* profile_;  // the normal solution's series, when the contact has profiles
   const ContactGrid& grid_;
   Hdf5Recorder& hdf5_;
   CsvRecorder& csv_;
   RunReport& report_;
-  const bool times_;  // the series has a time column
-  const int n_regions_;
-  const double total_area_;
-  const double size_;  // m: the contact's size, for the centre of rotation's range
+  SeriesRow series_row_;
   Eigen::VectorXd traction_;
   const Eigen::VectorXd traction_area_;      // m², what each element's force is divided by
   Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
-  double max_twist_ = 0.0, dissipation_ = 0.0, stick_fraction_ = 1.0;
+  double dissipation_ = 0.0;
   std::size_t steps_ = 0;
   LoopSeries loops_;
+  // The series' columns the cycle table samples: the contact's stick fraction (always the 11th)
+  // and the normal load.
+  static constexpr std::size_t stick_fraction_column = 10;
+  const std::size_t load_column_;
 };
 
 // How the run ended, into the HDF5 file's attributes; then both files are closed.
@@ -404,9 +290,7 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  const std::vector<Column> columns = series_columns(
-      static_cast<int>(grid.region_area.size()), scene.history.control, history_has_times(scene.history),
-      scene.contact.hertz.has_value(), sim.profile() != nullptr, scene.wear.has_value());
+  const std::vector<Column> columns = series_columns(sim);
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
   const std::vector<std::string> left_out = left_out_parts(scene, sim);
@@ -439,7 +323,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
   RunReport report(scene, opt, log, sim.planned_steps());
-  StepRecorder record(scene, grid, sim.method() == Method::axisym, sim.profile(), *hdf5, *csv_rec, report);
+  StepRecorder record(sim, *hdf5, *csv_rec, report);
   std::string message;
   RunStatus status = RunStatus::done;
   try {

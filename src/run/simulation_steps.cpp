@@ -1,6 +1,7 @@
 // The steps of a Simulation: the step body shared by run() and step() (the normal load set, the
 // step solved from the previous state and split where it fails, the wear added), and run()'s
 // walk through the history with the cycle segment's cycles jumped over where the scene wears.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -162,7 +163,7 @@ bool Simulation::solve_target(const Target& tg, const StepTarget& from, const St
   return true;
 }
 
-RunStatus Simulation::run_target(std::size_t i, std::size_t index, bool cycle_end, StepTarget& reached,
+RunStatus Simulation::run_target(const Target& tg, std::size_t index, bool cycle_end, StepTarget& reached,
                                  const std::function<void(const StepData&)>& on_step,
                                  const std::function<bool()>& interrupted, std::string& message) {
   const Control control = scene_.history.control;
@@ -170,7 +171,6 @@ RunStatus Simulation::run_target(std::size_t i, std::size_t index, bool cycle_en
     message = "interrupted before step " + std::to_string(index);
     return RunStatus::interrupted;
   }
-  const Target& tg = targets_[i];
   if (scene_.history.varying_load && tg.side[side_normal] != load_) set_normal_load(tg.side[side_normal]);
   if (control == Control::moment && std::abs(tg.value) >= max_moment_) {
     std::ostringstream m;
@@ -215,18 +215,18 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
   std::size_t index = 0;
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     if (!wear_ || targets_[i].segment != cycle_segment_) {
-      const RunStatus s = run_target(i, index++, false, reached, on_step, interrupted, message);
+      const RunStatus s = run_target(targets_[i], index++, false, reached, on_step, interrupted, message);
       if (s != RunStatus::done) return s;
       continue;
     }
     // The cycle segment (expanded once): stepped, then jumped over, until its cycles are reached.
-    std::size_t end = i;
-    while (end < targets_.size() && targets_[end].segment == cycle_segment_) ++end;
+    const std::size_t end = i + stepped_cycle();
     while (cycles_done_ < cycles_total_) {
       cycle_start_dissipation_ = dissipation_;
       cycle_cut_ = false;
       for (std::size_t j = i; j < end; ++j) {
-        const RunStatus s = run_target(j, index++, j + 1 == end, reached, on_step, interrupted, message);
+        const RunStatus s =
+            run_target(targets_[j], index++, j + 1 == end, reached, on_step, interrupted, message);
         if (s != RunStatus::done) return s;
       }
     }
@@ -235,36 +235,35 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
   return RunStatus::done;
 }
 
-void Simulation::reset() {
-  restart();
-  driven_value_ = 0.0;
-  driven_steps_ = 0;
+std::size_t Simulation::stepped_cycle() const {
+  return static_cast<std::size_t>(std::count_if(
+      targets_.begin(), targets_.end(), [&](const Target& t) { return t.segment == cycle_segment_; }));
 }
 
+void Simulation::reset() {
+  restart();
+  driven_reached_ = step_target(scene_.history, Target{});
+  driven_steps_ = 0;
+  driven_cycle_step_ = 0;
+}
+
+// run()'s step, driven by the caller: the same checks, solve and record from the target reached
+// last (every channel), and with wear the same cycles: a step of the cycle segment belongs to a
+// stepped cycle of stepped_cycle() steps, after whose last one the cycle's wear is jumped.
 DrivenStep Simulation::step(const Target& target) {
   DrivenStep out;
-  // As in run(): a moment the contact cannot carry has no equilibrium to solve for.
-  if (scene_.history.control == Control::moment && std::abs(target.value) >= max_moment_) {
-    std::ostringstream m;
-    m << std::setprecision(6) << "gross slip at step " << driven_steps_ << ": the target moment "
-      << target.value << " N*m is beyond the largest moment the contact can carry, " << max_moment_ << " N*m";
-    out.status = RunStatus::gross_slip;
-    out.message = m.str();
-    return out;
+  const bool in_cycle = wear_ && target.segment == cycle_segment_;
+  if (in_cycle && driven_cycle_step_ == 0) {
+    cycle_start_dissipation_ = dissipation_;
+    cycle_cut_ = false;
   }
-  // The other channels' split halves run from their end values (a caller's step is one target).
-  Target from = target;
-  from.value = driven_value_;
-  std::string why;
-  if (!solve_target(target, step_target(scene_.history, from), step_target(scene_.history, target), false,
-                    out.data, why)) {
-    out.status = RunStatus::solver_failed;
-    out.message = "solver failed at step " + std::to_string(driven_steps_) + ", after splitting it " +
-                  std::to_string(scene_.solver.max_bisections) + " times: " + why;
-    return out;
-  }
-  driven_value_ = target.value;
-  out.data.index = driven_steps_++;
+  const bool cycle_end = in_cycle && driven_cycle_step_ + 1 == stepped_cycle();
+  out.status = run_target(
+      target, driven_steps_, cycle_end, driven_reached_, [&](const StepData& d) { out.data = d; }, {},
+      out.message);
+  if (out.status != RunStatus::done) return out;
+  ++driven_steps_;
+  if (in_cycle) driven_cycle_step_ = cycle_end ? 0 : driven_cycle_step_ + 1;
   return out;
 }
 

@@ -129,12 +129,21 @@ class Simulation {
                 std::string& message);
   const ContactState& state() const { return state_; }
 
-  // One step from the current state to `target` (a moment or a twist, as the scene's history is
-  // controlled), split like a step of run() where it does not converge: for a caller that drives
-  // the contact one target at a time (a multibody model, a test rig's controller). Steps count
-  // from construction or reset() (run() keeps its own count); the state advances only on
-  // RunStatus::done.
+  // One step from the current state to `target` (every channel: the torsion value, a moment or a
+  // twist as the scene's history is controlled, and its side channels x, y and P), checked, solved
+  // and split like a step of run() from the target the last step reached: for a caller that drives
+  // the contact one target at a time (a multibody model, a test rig's controller). With wear, a
+  // step of the cycle segment counts towards a stepped cycle of stepped_cycle() steps, after whose
+  // last one the cycle's wear is jumped as in run(); stepping the targets of run() in its order
+  // gives run()'s steps. Steps count from construction or reset() (run() keeps its own count); the
+  // state advances only on RunStatus::done.
   DrivenStep step(const Target& target);
+  // Wear: the history segment whose cycles are stepped and jumped over (-1: none), the steps of
+  // one stepped cycle (its first targets of that segment), the cycles in all and those reached.
+  int cycle_segment() const { return cycle_segment_; }
+  std::size_t stepped_cycle() const;
+  long long cycles_total() const { return cycles_total_; }
+  long long cycles_reached() const { return cycles_done_; }
   // Back to the unloaded state, for step() to start again.
   void reset();
 
@@ -155,9 +164,11 @@ class Simulation {
   ContactState state_;
   double setup_time_ = 0.0;
   std::string operator_name_;
-  // step(): the last target reached and the steps taken; both: the dissipation so far, J.
-  double driven_value_ = 0.0, dissipation_ = 0.0;
-  std::size_t driven_steps_ = 0;
+  // step(): the last target reached, the steps taken and the steps into the stepped cycle; both:
+  // the dissipation so far, J.
+  StepTarget driven_reached_;
+  double dissipation_ = 0.0;
+  std::size_t driven_steps_ = 0, driven_cycle_step_ = 0;
   // A profile contact whose pressure changes (load or wear): its normal problem, solved again.
   std::unique_ptr<ProfileNormal> normal_;
   std::unique_ptr<WearModel> wear_;
@@ -184,8 +195,8 @@ class Simulation {
   bool advance(const StepTarget& from, const StepTarget& to, int depth, StepSums& total, std::string& why);
   // The pending wear times `cycles` into the gap, and the normal problem solved again.
   void apply_wear(long long cycles, bool jump);
-  // run()'s step i: checks, solve, the jump after a cycle's last step, the record.
-  RunStatus run_target(std::size_t i, std::size_t index, bool cycle_end, StepTarget& reached,
+  // A step of run() and step(): checks, solve, the jump after a cycle's last step, the record.
+  RunStatus run_target(const Target& tg, std::size_t index, bool cycle_end, StepTarget& reached,
                        const std::function<void(const StepData&)>& on_step,
                        const std::function<bool()>& interrupted, std::string& message);
   Coupling coupling_ = Coupling::none;
