@@ -78,11 +78,12 @@ double masing(const SceneReference& ref, double moment_range) {
   return reference::cycle_dissipation(ref.virgin_twist, 0.5 * moment_range);
 }
 
-// Ring discretisation error of the loop energy. A ring sticks or slips whole, so the slip annulus
-// of a loop of amplitude M* is resolved in whole rings; at 200 rings (a/200 wide at the edge) the
-// Deresiewicz loop's energy per cycle is 0.01 % off Masing's (docs/VALIDATION.md, "The
-// Deresiewicz loop in rings") and the smallest loops here (amplitude 0.075 M_max, an annulus of
-// about 3 % of a: 6 rings) measure within 0.5 %; 2 % is the issue's bound with that margin.
+// Ring discretisation error of the loop energy. A ring sticks or slips whole, so a loop's slip
+// annulus is resolved in whole rings; at 200 rings (graded finer toward the edge: the annulus
+// 1 − c/a of a loop holds about 200 (1 − c/a)^(2/3) rings) the loops of the nested history
+// measure −0.03 % (±0.45 M_max, 60 rings in the annulus), +0.01 % (±0.6 M_max; the Deresiewicz
+// loop's 0.01 % in docs/VALIDATION.md) and −0.53 % for the smallest (±0.035 M_max, about 10 rings),
+// the random record 0.14 % at worst. 2 % is the issue's bound, four times the worst measured.
 constexpr double ring_tolerance = 0.02;
 
 // Ramp to 0.6 M_max and back to −0.6, then ±0.45 loops with a small reversal at a peak (like a
@@ -100,10 +101,13 @@ TEST(CycleEnergy, NestedReversalsInRingsGiveEachLoopItsOwnEnergy) {
     const double W = masing(ref, r.moment_range), per_cycle = r.energy / r.cycle.count;
     const double amplitude = 0.5 * r.moment_range / ref.max_moment;
     if (r.cycle.count == 1.0) {
+      std::cout << "[ info ] full cycle of ±" << amplitude << " M_max: " << 100 * (per_cycle - W) / W
+                << " % from Masing\n";
       EXPECT_NEAR(per_cycle, W, ring_tolerance * W) << "full cycle of amplitude " << amplitude << " M_max";
       (amplitude > 0.4 ? big : small) += 1;
     } else if (std::abs(amplitude - 0.6) < 1e-3 && r.cycle.from > 1) {
       // The branches between ±0.6 M_max are Masing branches from a reversal: half the loop each.
+      std::cout << "[ info ] half cycle of ±0.6 M_max: " << 100 * (per_cycle - W) / W << " % from Masing\n";
       EXPECT_NEAR(per_cycle, W, ring_tolerance * W) << "half cycle from sample " << r.cycle.from;
       ++outer;
     }
@@ -196,6 +200,8 @@ TEST(CycleChannels, AMindlinFrettingLoopCountsTheForceChannel) {
     // The grid's error: the loop energy measures +6.7 %, +3.2 %, +0.33 % off at 16, 24, 48
     // across (the slip annulus of 0.6 f P is about 0.26 a wide, 3 elements at 24 across).
     EXPECT_NEAR(table.at("energy_per_cycle")[i], W, 0.05 * W);
+    std::cout << "[ info ] Fx loop: " << 100 * (table.at("energy_per_cycle")[i] - W) / W
+              << " % from Cattaneo-Mindlin\n";
     ++loops;
   }
   EXPECT_EQ(loops, 4);  // four reversals of 2 Q* in two cycles
