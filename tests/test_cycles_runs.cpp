@@ -256,8 +256,10 @@ TEST(CycleJumps, AWearRunsTableCountsItsJumpedCycles) {
       dir);
   const auto table = read_cycles_group(h5);
   const RunFile run = read_run_file(h5);
-  double jumped = 0.0, expected = 0.0;
-  for (double j : run.series.at("jump")) expected += j > 1.0 ? j - 1.0 : 0.0;
+  // The `cycle` column counts the jumped cycles at the step that stood for them.
+  const std::vector<double>& cycle = run.series.at("cycle");
+  double jumped = 0.0, expected = std::max(0.0, cycle[0] - 1.0);
+  for (std::size_t i = 1; i < cycle.size(); ++i) expected += std::max(0.0, cycle[i] - cycle[i - 1] - 1.0);
   ASSERT_GT(expected, 0.0) << "some cycles were jumped over";
   for (std::size_t i = 0; i < table.at("count").size(); ++i) {
     EXPECT_GE(table.at("energy")[i], 0.0) << "row " << i;
@@ -265,6 +267,34 @@ TEST(CycleJumps, AWearRunsTableCountsItsJumpedCycles) {
   }
   EXPECT_EQ(jumped, expected);
   EXPECT_EQ(run.series.at("cycle").back(), 300.0);
+  EXPECT_LT(std::abs(cycle_energy_balance(h5).relative_difference()), 1e-12);
+  std::filesystem::remove_all(dir);
+}
+
+// The Deresiewicz loop scene (±M* = ±0.6 M_max, two triangle cycles, 24 elements across) through
+// the program: every range of 2 M* dissipates, per cycle, Masing's loop energy within the grid's
+// error (2 % at 24 across in docs/VALIDATION.md's study table; 4 % allowed).
+TEST(CycleEnergy, DeresiewiczLoopOnTheGridAgainstMasing) {
+  const std::filesystem::path dir = testing::temp_dir("cycles", "deresiewicz");
+  const std::string scene_path =
+      std::string(TORSLIP_SOURCE_DIR) + "/configs/validation/deresiewicz_loop.yaml";
+  std::stringstream text;
+  text << std::ifstream(scene_path).rdbuf();
+  const std::string h5 = run_program(text.str(), dir);
+  const SceneConfig scene = load_scene(scene_path);
+  const auto ref = scene_reference(scene);
+  ASSERT_TRUE(ref.has_value());
+  const double M_star = scene.history.segments[0].amplitude;
+  const double W = reference::cycle_dissipation(ref->virgin_twist, M_star);
+  const auto table = read_cycles_group(h5);
+  int checked = 0;
+  for (std::size_t i = 0; i < table.at("count").size(); ++i) {
+    if (std::abs(table.at("moment_range")[i] - 2 * M_star) > 1e-9 * M_star) continue;
+    EXPECT_NEAR(table.at("energy_per_cycle")[i], W, 0.04 * W);
+    EXPECT_LT(table.at("min_stick_fraction")[i], 1.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);  // three reversals of 2 M* in two cycles from the unloaded start
   EXPECT_LT(std::abs(cycle_energy_balance(h5).relative_difference()), 1e-12);
   std::filesystem::remove_all(dir);
 }
