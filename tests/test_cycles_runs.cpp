@@ -262,6 +262,7 @@ TEST(CycleJumps, AWearRunsTableCountsItsJumpedCycles) {
   for (std::size_t i = 1; i < cycle.size(); ++i) expected += std::max(0.0, cycle[i] - cycle[i - 1] - 1.0);
   ASSERT_GT(expected, 0.0) << "some cycles were jumped over";
   for (std::size_t i = 0; i < table.at("count").size(); ++i) {
+    EXPECT_EQ(table.at("channel")[i], double(channel_torsion)) << "row " << i;  // P is held: not a channel
     EXPECT_GE(table.at("energy")[i], 0.0) << "row " << i;
     if (table.at("jumped")[i] == 1.0) jumped += table.at("count")[i];
   }
@@ -289,6 +290,7 @@ TEST(CycleEnergy, DeresiewiczLoopOnTheGridAgainstMasing) {
   const auto table = read_cycles_group(h5);
   int checked = 0;
   for (std::size_t i = 0; i < table.at("count").size(); ++i) {
+    EXPECT_EQ(table.at("channel")[i], double(channel_torsion)) << "row " << i;
     if (std::abs(table.at("moment_range")[i] - 2 * M_star) > 1e-9 * M_star) continue;
     EXPECT_NEAR(table.at("energy_per_cycle")[i], W, 0.04 * W);
     EXPECT_LT(table.at("min_stick_fraction")[i], 1.0);
