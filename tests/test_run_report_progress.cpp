@@ -1,6 +1,7 @@
 // The progress line: on a redirected stderr a line every TORSLIP_PROGRESS_INTERVAL seconds for a
 // run longer than that, none for a shorter run or with --quiet; on a terminal one line rewritten in
-// place and cleared before the log goes on. ProgressLine itself, on fixed times.
+// place and cleared before the log goes on. ProgressLine itself, on fixed times. A wear run's line
+// counts the steps it solves and the cycle it reached, not its jumped cycles as steps.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -149,4 +150,63 @@ TEST(ProgressLine, TerminalRewritesInPlaceAndClears) {
   p.clear();
   EXPECT_EQ(out.str().size(), before + 4) << "nothing to clear the second time";
   EXPECT_EQ(out.str().find('\n'), std::string::npos);
+}
+
+TEST(ProgressLine, WearRunCountsSteppedWorkAndTheCycle) {
+  std::ostringstream out;
+  torslip::ProgressLine p(out, false, 0, 1, 1.0);
+  p.update(5, 40, 100, 3000, 0, 1.2);
+  EXPECT_EQ(out.str(),
+            "5 steps done, about 40 to go, cycle 100 of 3000, segment 0, 1.2 s elapsed, about 9.6 s left\n");
+  p.update(45, 0, 3000, 3000, 0, 1.3);
+  EXPECT_EQ(lines(out.str()).back(), "45 steps done, cycle 3000 of 3000, segment 0, 1.3 s elapsed")
+      << "the last step is written within the interval";
+}
+
+namespace {
+
+// A ball twisted by a moment cycle in partial slip (40 cycles with wear, 8 steps a cycle), then
+// loaded beyond the largest moment it carries: gross slip after the cycles, exit 3.
+const char* kWearScene =
+    "bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - {E: 210.0e9, nu: 0.3}\nfriction: 0.4\n"
+    "contact:\n  profile:\n    body1: {sphere: {R: 0.01}}\n    body2: {flat: {}}\n    P: 300.0\n"
+    "    window: {size: [1.2e-3, 1.2e-3]}\n"
+    "grid: {n: 16}\nhistory:\n  control: moment\n  segments:\n"
+    "    - cycle: {amplitude: 0.008, cycles: 1, steps_per_cycle: 8}\n"
+    "    - ramp: {to: 0.03, steps: 3}\n"
+    "solver: {method: cone, tolerance: 1.0e-10}\n"
+    "wear: {law: energy, coefficient: 2.0e-12, cycles: 40}\n";
+
+}  // namespace
+
+// Every step's line (interval 0) counts the steps solved, 1 to K, the steps still to solve as
+// estimated (never more than the 8 x 40 + 3 that stepping every cycle would take) and the cycle
+// reached; the stop message says K steps were kept and the cycle they reached, not K of 323.
+TEST(Progress, WearRunCountsSteppedWorkAndTheCycle) {
+  const fs::path d = temp_dir("wear");
+  torslip::testing::write_file(d / "wear.yaml", kWearScene);
+  const std::string cmd = "TORSLIP_PROGRESS_INTERVAL=0 " + std::string(TORSLIP_BINARY) + " run " +
+                          (d / "wear.yaml").string() + " -o " + (d / "out.h5").string() + " --csv " +
+                          (d / "out.csv").string() + " >" + (d / "stdout").string() + " 2>" +
+                          (d / "stderr").string();
+  ASSERT_EQ(torslip::testing::capture(cmd).status, 3) << read_text(d / "stderr");
+  const std::regex line(
+      R"((\d+) steps done(, about (\d+) to go)?, cycle (\d+) of 40, segment [01] \(of 0-1\), .*)");
+  std::size_t done = 0;
+  long long cycle = 0;
+  for (const std::string& l : lines(read_text(d / "stderr"))) {
+    std::smatch m;
+    if (!std::regex_match(l, m, line)) continue;
+    ++done;
+    EXPECT_EQ(std::stoul(m[1]), done) << l;
+    const std::size_t left = m[3].matched ? std::stoul(m[3]) : 0;
+    EXPECT_LE(done + left, 8u * 40u + 3u) << l;
+    EXPECT_GE(std::stoll(m[4]), cycle) << l;
+    cycle = std::stoll(m[4]);
+  }
+  EXPECT_EQ(cycle, 40);
+  ASSERT_GT(done, 8u);
+  EXPECT_LT(done, 8u * 40u) << "cycles were jumped over";
+  const std::string kept = "kept " + std::to_string(done) + " solved steps, to cycle 40 of 40, in ";
+  EXPECT_NE(read_text(d / "stderr").find(kept), std::string::npos) << read_text(d / "stderr");
 }

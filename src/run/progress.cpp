@@ -30,23 +30,26 @@ ProgressLine::ProgressLine(std::ostream& out, bool terminal, std::size_t total_s
                            double interval)
     : out_(out), terminal_(terminal), total_(total_steps), segments_(segments), interval_(interval) {}
 
-void ProgressLine::update(std::size_t done, int segment, double elapsed) {
-  const bool last = done >= total_;
+bool ProgressLine::due(bool last, double elapsed) {
   if (terminal_) {
     // Ten redraws a second at most; the last step is drawn too (clear() removes it).
-    if (last_ >= 0.0 && elapsed - last_ < 0.1 && !last) return;
+    if (last_ >= 0.0 && elapsed - last_ < 0.1 && !last) return false;
   } else {
-    if (last_ < 0.0 && elapsed < interval_) return;  // a run shorter than the interval stays quiet
-    if (last_ >= 0.0 && elapsed - last_ < interval_ && !last) return;
+    if (last_ < 0.0 && elapsed < interval_) return false;  // a run shorter than the interval stays quiet
+    if (last_ >= 0.0 && elapsed - last_ < interval_ && !last) return false;
   }
   last_ = elapsed;
-  std::ostringstream line;
-  // A count of steps, and the segment's index as the series' column `segment` holds it.
-  line << done << " of " << total_ << " steps done, segment " << segment;
+  return true;
+}
+
+void ProgressLine::draw(std::ostringstream& line, std::size_t done, std::size_t left, int segment,
+                        double elapsed) {
+  // The segment's index as the series' column `segment` holds it.
+  line << "segment " << segment;
   if (segments_ > 1) line << " (of 0-" << segments_ - 1 << ")";
   line << ", " << duration(elapsed) << " elapsed";
-  if (done > 0 && !last)
-    line << ", about " << duration(elapsed / static_cast<double>(done) * static_cast<double>(total_ - done))
+  if (done > 0 && left > 0)
+    line << ", about " << duration(elapsed / static_cast<double>(done) * static_cast<double>(left))
          << " left";
   if (terminal_) {
     out_ << '\r' << line.str() << "\x1b[K" << std::flush;
@@ -54,6 +57,24 @@ void ProgressLine::update(std::size_t done, int segment, double elapsed) {
   } else {
     out_ << line.str() << std::endl;
   }
+}
+
+void ProgressLine::update(std::size_t done, int segment, double elapsed) {
+  const bool last = done >= total_;
+  if (!due(last, elapsed)) return;
+  std::ostringstream line;
+  line << done << " of " << total_ << " steps done, ";
+  draw(line, done, last ? 0 : total_ - done, segment, elapsed);
+}
+
+void ProgressLine::update(std::size_t done, std::size_t left, long long cycle, long long cycles, int segment,
+                          double elapsed) {
+  if (!due(left == 0, elapsed)) return;
+  std::ostringstream line;
+  line << done << " steps done";
+  if (left > 0) line << ", about " << left << " to go";
+  line << ", cycle " << cycle << " of " << cycles << ", ";
+  draw(line, done, left, segment, elapsed);
 }
 
 void ProgressLine::clear() {

@@ -25,9 +25,13 @@ void RunReport::step(const StepData& d, bool gross_slip) {
          << (gross_slip ? "entered gross slip (every element slips)" : "left gross slip") << "\n";
   }
   in_gross_slip_ = gross_slip;
-  if (progress_)
-    progress_->update(d.index + 1, d.target.segment,
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  if (!progress_) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // A wear run's jumped cycles are not steps to solve: its estimate of the steps still to solve.
+  if (d.wear)
+    progress_->update(d.index + 1, d.steps_left, d.cycle, d.cycles, d.target.segment, elapsed);
+  else
+    progress_->update(d.index + 1, d.target.segment, elapsed);
 }
 
 void RunReport::finish() {

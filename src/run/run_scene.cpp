@@ -122,6 +122,15 @@ void print_coupling(std::ostream& log, const SceneConfig& scene, const Simulatio
         << s.residual << "\n";
 }
 
+// The steps of the history; with wear, a stepped cycle's and the cycles they are jumped over.
+std::string planned(const Simulation& sim) {
+  if (!sim.wear()) return std::to_string(sim.planned_steps()) + " steps";
+  const std::size_t cycle = sim.stepped_cycle() * static_cast<std::size_t>(sim.cycles_total());
+  return std::to_string(sim.stepped_cycle()) + " steps a stepped cycle over " +
+         std::to_string(sim.cycles_total()) + " cycles (jumped over) and " +
+         std::to_string(sim.planned_steps() - cycle) + " steps outside the cycle segment";
+}
+
 // The log's opening lines: the scene, its discretisation and set-up, what the run leaves out.
 void print_header(std::ostream& log, const SceneConfig& scene, const Simulation& sim,
                   const std::vector<std::string>& left_out) {
@@ -132,7 +141,7 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
         << " m; the grid key is not used), " << sim.targets().size() << " steps, " << sim.solver().name()
         << " solver, set up in " << std::setprecision(3) << sim.setup_time() << " s\n";
   else
-    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << sim.planned_steps() << " steps, "
+    log << "  " << grid.size() << " elements (h = " << grid.h << " m), " << planned(sim) << ", "
         << sim.solver().name() << " solver, " << sim.operator_name() << " operator, set up in "
         << std::setprecision(3) << sim.setup_time() << " s\n";
   if (const ProfileContact* pc = sim.profile()) print_normal_solve(log, *pc);
@@ -283,6 +292,9 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
   const std::optional<SceneReference> ref =
       (scene.contact.hertz || scene.contact.profile) && torsion_only ? scene_reference(scene) : std::nullopt;
   if (ref) print_reference(log, *ref, sim, stick_area);
+  if (const WearModel* w = sim.wear())
+    log << "  wear: " << sim.cycles_reached() << " cycles in " << sim.cycles_stepped()
+        << " stepped cycles, worn volume " << w->volume() << " m^3, deepest " << w->max_depth() << " m\n";
 }
 
 }  // namespace
@@ -341,8 +353,11 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   }
   report.finish();
   if (status != RunStatus::done)
-    message += "; kept " + std::to_string(record.steps()) + " of " + std::to_string(sim.planned_steps()) +
-               " steps in " + h5 + " and " + csv;
+    message += "; kept " + std::to_string(record.steps()) +
+               (sim.wear() ? " solved steps, to cycle " + std::to_string(sim.cycles_reached()) + " of " +
+                                 std::to_string(sim.cycles_total()) + ","
+                           : " of " + std::to_string(sim.planned_steps()) + " steps") +
+               " in " + h5 + " and " + csv;
   close_files(*hdf5, *csv_rec, status_name(status), message);
   // The torsion references hold without a tangential load or a changing normal load only.
   if (!scene.history.tangential && !scene.history.varying_load)

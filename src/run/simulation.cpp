@@ -160,17 +160,24 @@ void Simulation::set_up_wear() {
     if (scene_.history.segments[s].kind == SegmentConfig::Kind::cycle) {
       cycle_segment_ = static_cast<int>(s);
       cycles_total_ = scene_.wear->cycles > 0 ? scene_.wear->cycles : scene_.history.segments[s].cycles;
+      steps_per_cycle_ = static_cast<std::size_t>(scene_.history.segments[s].steps_per_cycle);
     }
-  const auto per_cycle = static_cast<std::size_t>(std::count_if(
-      targets_.begin(), targets_.end(), [&](const Target& t) { return t.segment == cycle_segment_; }));
-  planned_steps_ = targets_.size() + static_cast<std::size_t>(cycles_total_ - 1) * per_cycle;
+  // The segment is expanded with all its own cycles; run() steps one period of it at a time.
+  cycle_begin_ =
+      static_cast<std::size_t>(std::find_if(targets_.begin(), targets_.end(),
+                                            [&](const Target& t) { return t.segment == cycle_segment_; }) -
+                               targets_.begin());
+  cycle_end_ = cycle_begin_;
+  while (cycle_end_ < targets_.size() && targets_[cycle_end_].segment == cycle_segment_) ++cycle_end_;
+  planned_steps_ = targets_.size() - (cycle_end_ - cycle_begin_) +
+                   static_cast<std::size_t>(cycles_total_) * steps_per_cycle_;
 }
 
 void Simulation::restart() {
   if (!stepped_) return;
   state_ = start_state();
   dissipation_ = 0.0;
-  cycles_done_ = 0;
+  cycles_done_ = cycles_stepped_ = 0;
   if (wear_) set_up_wear();
   if (scene_.history.varying_load) set_normal_load(first_load(scene_));
 }
@@ -192,11 +199,18 @@ void Simulation::set_normal_load(double P) {
     ring_problem_->set_ring_forces(force);
     max_moment_ = ring_problem_->max_moment;
   } else {
-    if (normal_) {  // a profile contact: the normal problem again, with the worn depth in the gap
+    // The set-up's solve is that of the first load already where it is the largest and nothing has
+    // worn: solved again from itself it would take 0 iterations, which the log would report.
+    const bool set_up = normal_ && normal_->solves() == 0 && (!wear_ || wear_->max_depth() == 0.0) &&
+                        P == largest_contact().contact.profile->P;
+    if (normal_ && !set_up) {  // a profile contact: the normal problem again, with the worn depth in the gap
       normal_->solve(P, wear_ ? wear_->depth() : Eigen::VectorXd::Zero(grid_.size()));
       force = normal_->force();
       load_area_ = normal_->area();
       profile_->normal = normal_->solution();
+    } else if (set_up) {
+      force = normal_->force();
+      load_area_ = normal_->area();
     } else {
       hertz_element_loads(scene_, grid_, P, load_area_, force);
     }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "torslip/coupling/coupling.hpp"
@@ -34,6 +35,9 @@ struct StepSums {
 namespace {
 
 using Outcome = StepSums;
+
+// run_target's `at` for a step driven by the caller (no place in run()'s walk).
+constexpr std::size_t driven_step = std::numeric_limits<std::size_t>::max();
 
 bool finite_state(const ContactState& s) {
   return s.F.allFinite() && s.s.allFinite() && std::isfinite(s.motion.twist) && std::isfinite(s.motion.dx) &&
@@ -163,8 +167,8 @@ bool Simulation::solve_target(const Target& tg, const StepTarget& from, const St
   return true;
 }
 
-RunStatus Simulation::run_target(const Target& tg, std::size_t index, bool cycle_end, StepTarget& reached,
-                                 const std::function<void(const StepData&)>& on_step,
+RunStatus Simulation::run_target(const Target& tg, std::size_t at, std::size_t index, bool cycle_end,
+                                 StepTarget& reached, const std::function<void(const StepData&)>& on_step,
                                  const std::function<bool()>& interrupted, std::string& message) {
   const Control control = scene_.history.control;
   if (interrupted && interrupted()) {
@@ -200,12 +204,27 @@ RunStatus Simulation::run_target(const Target& tg, std::size_t index, bool cycle
     dissipation_ += static_cast<double>(n - 1) * (dissipation_ - cycle_start_dissipation_);
     apply_wear(n, !cycle_cut_);
     cycles_done_ += n;
+    ++cycles_stepped_;
     d.dissipation = dissipation_;
     d.cycle = cycles_done_;
     d.jump = n;
   }
+  d.cycles = cycles_total_;
+  d.steps_left = at == driven_step ? 0 : steps_left(at);
   if (on_step) on_step(d);
   return RunStatus::done;
+}
+
+std::size_t Simulation::steps_left(std::size_t i) const {
+  const std::size_t after = targets_.size() - i - 1;  // in the history as expanded
+  if (!wear_ || i >= cycle_end_) return after;
+  const std::size_t beyond = targets_.size() - cycle_end_;  // after the cycle segment
+  const long long remaining = cycles_total_ - cycles_done_;
+  const auto cycles = [&](long long r) { return static_cast<std::size_t>(wear_->cycles_to_step(r)); };
+  if (i < cycle_begin_) return cycle_begin_ - i - 1 + cycles(remaining) * steps_per_cycle_ + beyond;
+  const std::size_t in_cycle = cycle_begin_ + steps_per_cycle_ - i - 1;  // the stepped cycle's own
+  if (in_cycle == 0) return (remaining > 0 ? cycles(remaining) : 0) * steps_per_cycle_ + beyond;
+  return in_cycle + (cycles(remaining) - 1) * steps_per_cycle_ + beyond;
 }
 
 RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
@@ -215,29 +234,26 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
   std::size_t index = 0;
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     if (!wear_ || targets_[i].segment != cycle_segment_) {
-      const RunStatus s = run_target(targets_[i], index++, false, reached, on_step, interrupted, message);
+      const RunStatus s = run_target(targets_[i], i, index++, false, reached, on_step, interrupted, message);
       if (s != RunStatus::done) return s;
       continue;
     }
-    // The cycle segment (expanded once): stepped, then jumped over, until its cycles are reached.
+    // The cycle segment: its first period (one cycle, stepped_cycle() steps) stepped, then jumped
+    // over, until wear.cycles are reached, whatever the segment's own `cycles` (every period of a
+    // constant amplitude is the same); the history goes on after the segment's last period.
     const std::size_t end = i + stepped_cycle();
     while (cycles_done_ < cycles_total_) {
       cycle_start_dissipation_ = dissipation_;
       cycle_cut_ = false;
       for (std::size_t j = i; j < end; ++j) {
         const RunStatus s =
-            run_target(targets_[j], index++, j + 1 == end, reached, on_step, interrupted, message);
+            run_target(targets_[j], j, index++, j + 1 == end, reached, on_step, interrupted, message);
         if (s != RunStatus::done) return s;
       }
     }
-    i = end - 1;
+    i = cycle_end_ - 1;
   }
   return RunStatus::done;
-}
-
-std::size_t Simulation::stepped_cycle() const {
-  return static_cast<std::size_t>(std::count_if(
-      targets_.begin(), targets_.end(), [&](const Target& t) { return t.segment == cycle_segment_; }));
 }
 
 void Simulation::reset() {
@@ -259,8 +275,8 @@ DrivenStep Simulation::step(const Target& target) {
   }
   const bool cycle_end = in_cycle && driven_cycle_step_ + 1 == stepped_cycle();
   out.status = run_target(
-      target, driven_steps_, cycle_end, driven_reached_, [&](const StepData& d) { out.data = d; }, {},
-      out.message);
+      target, driven_step, driven_steps_, cycle_end, driven_reached_,
+      [&](const StepData& d) { out.data = d; }, {}, out.message);
   if (out.status != RunStatus::done) return out;
   ++driven_steps_;
   if (in_cycle) driven_cycle_step_ = cycle_end ? 0 : driven_cycle_step_ + 1;

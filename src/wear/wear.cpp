@@ -29,6 +29,11 @@ Eigen::VectorXd WearModel::step_depth(const Eigen::VectorXd& slip, const Eigen::
 }
 
 long long WearModel::jump_size(long long remaining) const {
+  // The first stepped cycle stands for itself: the jump's error is measured by how a cycle's wear
+  // changes from the last jumped cycle's, and before a second stepped cycle nothing measures it (the
+  // first cycle starts from the unloaded state, not from the loop it runs in afterwards). The
+  // jumps then grow from 1 by at most doubling, each growth allowed by that measure.
+  if (last_jump_ == 0) return 1;
   const double rate = pending_max();
   long long n = remaining;
   if (rate > 0.0) {
@@ -48,6 +53,21 @@ long long WearModel::jump_size(long long remaining) const {
   }
   if (config_.max_jump > 0) n = std::min(n, config_.max_jump);
   return std::max(1LL, std::min(n, remaining));
+}
+
+long long WearModel::cycles_to_step(long long remaining) const {
+  const double rate = last_rate_.size() ? last_rate_.maxCoeff() : 0.0;
+  long long cap = remaining;
+  if (rate > 0.0 && depth_step_ / rate < static_cast<double>(cap))
+    cap = std::max(1LL, static_cast<long long>(depth_step_ / rate));
+  if (config_.max_jump > 0) cap = std::min(cap, config_.max_jump);
+  long long n = last_jump_, count = 0;
+  while (remaining > 0) {
+    n = std::max(1LL, std::min({n == 0 ? 1 : 2 * n, cap, remaining}));
+    remaining -= n, ++count;
+    if (n >= cap) return count + (remaining + cap - 1) / cap;  // at the cap from here on
+  }
+  return count;
 }
 
 void WearModel::apply(long long cycles, bool jump) {

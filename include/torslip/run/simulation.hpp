@@ -70,6 +70,10 @@ struct StepData {
   // reached (those jumped over counted), and the cycles the step's jump stands for (0: none).
   const WearModel* wear = nullptr;
   long long cycle = 0, jump = 0;
+  long long cycles = 0;  // wear: the cycle segment's cycles in all (wear.cycles)
+  // run(): the steps still to solve after this one, exact without wear; with wear an estimate (the
+  // jumps to come decide how many cycles are stepped: WearModel::cycles_to_step).
+  std::size_t steps_left = 0;
   // N: each element's pressure at the step's normal load (its normal force over its area, Pa),
   // where the load changes during the history; null: the grid's pressure throughout.
   const Eigen::VectorXd* pressure = nullptr;
@@ -107,6 +111,8 @@ class Simulation {
   // The steps run() takes at most: the targets, and with wear every cycle of the cycle segment
   // stepped (the jumps make it fewer).
   std::size_t planned_steps() const { return planned_steps_; }
+  // With wear: the cycles stepped so far (the rest of cycles_reached() were jumped over).
+  long long cycles_stepped() const { return cycles_stepped_; }
   double setup_time() const { return setup_time_; }
   const std::string& operator_name() const { return operator_name_; }
   // Largest moment the discrete contact can carry (N·m) and the centre it spins about then (m):
@@ -139,9 +145,10 @@ class Simulation {
   // state advances only on RunStatus::done.
   DrivenStep step(const Target& target);
   // Wear: the history segment whose cycles are stepped and jumped over (-1: none), the steps of
-  // one stepped cycle (its first targets of that segment), the cycles in all and those reached.
+  // one stepped cycle (one period of that segment, its first steps_per_cycle targets, whatever the
+  // segment's own `cycles`; 0 without wear), the cycles in all and those reached.
   int cycle_segment() const { return cycle_segment_; }
-  std::size_t stepped_cycle() const;
+  std::size_t stepped_cycle() const { return steps_per_cycle_; }
   long long cycles_total() const { return cycles_total_; }
   long long cycles_reached() const { return cycles_done_; }
   // Back to the unloaded state, for step() to start again.
@@ -176,6 +183,12 @@ class Simulation {
   // dissipation at the stepped cycle's start, and whether wear was applied within that cycle.
   int cycle_segment_ = -1;
   long long cycles_total_ = 0, cycles_done_ = 0;
+  long long cycles_stepped_ = 0;
+  std::size_t steps_per_cycle_ = 0;  // the cycle segment's period, in steps
+  // The targets of the cycle segment, all its own cycles: [cycle_begin_, cycle_end_).
+  std::size_t cycle_begin_ = 0, cycle_end_ = 0;
+  // run()'s estimate of the steps left after target i (StepData::steps_left).
+  std::size_t steps_left(std::size_t i) const;
   std::size_t planned_steps_ = 0;
   double cycle_start_dissipation_ = 0.0;
   bool cycle_cut_ = false;
@@ -196,8 +209,9 @@ class Simulation {
   // The pending wear times `cycles` into the gap, and the normal problem solved again.
   void apply_wear(long long cycles, bool jump);
   // A step of run() and step(): checks, solve, the jump after a cycle's last step, the record.
-  RunStatus run_target(const Target& tg, std::size_t index, bool cycle_end, StepTarget& reached,
-                       const std::function<void(const StepData&)>& on_step,
+  // at: the target's index in targets_ for run()'s estimate of the steps left, npos for step().
+  RunStatus run_target(const Target& tg, std::size_t at, std::size_t index, bool cycle_end,
+                       StepTarget& reached, const std::function<void(const StepData&)>& on_step,
                        const std::function<bool()>& interrupted, std::string& message);
   Coupling coupling_ = Coupling::none;
   std::unique_ptr<CoupledContact> coupled_;

@@ -29,12 +29,16 @@ class WearModel {
   void add(const Eigen::VectorXd& depth) { pending_ += depth; }
   double pending_max() const { return pending_.maxCoeff(); }
 
-  // The cycles one cycle's pending wear stands for: as many as keep every element's change within
-  // the depth step; at most half the last jump where the cycle's wear differs from the last jumped
-  // cycle's, over that jump, by more than jump_change_limit of the depth step, else at most twice
-  // it; at most
+  // The cycles one cycle's pending wear stands for: 1 for the first stepped cycle (nothing yet
+  // measures the jump's error); then as many as keep every element's change within the depth step,
+  // at most half the last jump where the cycle's wear differs from the last jumped cycle's, over
+  // that jump, by more than jump_change_limit of the depth step, else at most twice it; at most
   // max_jump and `remaining`; at least 1.
   long long jump_size(long long remaining) const;
+  // An estimate of the stepped cycles that `remaining` cycles take from here: the jumps grow as
+  // jump_size lets them where a cycle's wear stays the last jumped cycle's (doubling up to the
+  // depth step's fit and max_jump). For the progress line; the run's own jumps decide.
+  long long cycles_to_step(long long remaining) const;
   // The pending wear, times `cycles`, into the worn depth; the pending sum starts again at zero.
   // jump: the cycles were jumped over (the next jump is then at most twice as long); false for
   // wear applied within a stepped cycle or outside the cycle segment.
