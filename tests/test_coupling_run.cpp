@@ -13,6 +13,7 @@
 #include "hdf5_reading.hpp"
 #include "scene_runner.hpp"
 #include "torslip/coupling/coupling.hpp"
+#include "torslip/normal/profile_contact.hpp"
 #include "torslip/reference/closed_forms.hpp"
 
 using namespace torslip;
@@ -367,5 +368,78 @@ TEST(Coupling, CoupledTwistConvergesInTheMomentStepAtFirstOrder) {
       EXPECT_GT(ratio, 0.4) << "halving " << i;  // first order: 1/2 as the step goes to 0
       EXPECT_LT(ratio, 0.65) << "halving " << i;
     }
+  }
+}
+
+// Under full coupling the tractions change the pressure. The run file records the normal forces
+// the tangential solve used: /grid/P and /grid/pressure those the loading stage left (the history's
+// start), /fields/pressure those of every step (they held the frictionless solve's). The coupled
+// forces differ from the frictionless ones (by up to 8 % of the largest here), so the test tells the
+// two apart.
+TEST(Coupling, RunFileRecordsTheCoupledPressure) {
+  const std::string text =
+      "bodies:\n  - {E: 70.0e9, nu: 0.3}\n  - rigid\nfriction: 0.2\n"
+      "contact:\n  profile:\n    body1: {sphere: {R: 0.01}}\n    body2: {flat: {}}\n    P: 100.0\n"
+      "grid: {n: 20}\nsolver: {method: cone, operator: dense, coupling: full, loading_steps: 3}\n"
+      "history:\n  control: twist\n  segments:\n    - ramp: {to: 2.0e-3, steps: 2}\n"
+      "output:\n  fields: [pressure]\n";
+  const std::filesystem::path d = temp_dir("coupling", "pressure");
+  const std::string scene = write_file(d / "s.yaml", text), h5 = (d / "s.h5").string();
+  const CommandResult r = capture(std::string(TORSLIP_BINARY) + " run " + scene + " -o " + h5 + " --csv " +
+                                  (d / "s.csv").string() + " 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto run = simulate(parse_scene(text, "s.yaml"));
+  ASSERT_EQ(run->status, RunStatus::done) << run->message;
+  const Simulation& sim = *run->sim;
+  const ContactGrid& g = sim.grid();
+  const int n = g.size();
+  const Eigen::VectorXd& start = sim.loading()->state.P;
+  const File f(h5);
+  const std::vector<double> P = read_f64(f.id, "/grid/P"), p = read_f64(f.id, "/grid/pressure"),
+                            fields = read_f64(f.id, "/fields/pressure");
+  ASSERT_EQ(P.size(), static_cast<std::size_t>(n));
+  ASSERT_EQ(fields.size(), static_cast<std::size_t>(2 * n));  // one row per step
+  const double top = start.maxCoeff();
+  double frictionless_gap = 0.0;
+  const WindowLattice& L = sim.profile()->lattice;
+  for (int k = 0; k < n; ++k) {
+    EXPECT_NEAR(P[k], start[k], 1e-12 * top) << "element " << k;
+    EXPECT_NEAR(p[k] * g.area[k], start[k], 1e-12 * top) << "element " << k;
+    EXPECT_NEAR(fields[n + k] * g.area[k], run->state.P[k], 1e-12 * top) << "element " << k;
+    const double frictionless =
+        sim.profile()->normal.pressure[g.ix[k] + static_cast<long long>(L.nx) * g.iy[k]];
+    frictionless_gap = std::max(frictionless_gap, std::abs(frictionless * g.area[k] - start[k]));
+  }
+  std::printf(
+      "[coupling] full: largest change of an element's normal force by the tractions %.3g of the "
+      "largest\n",
+      frictionless_gap / top);
+  EXPECT_GT(frictionless_gap, 1e-3 * top);
+  std::filesystem::remove_all(d);
+}
+
+// Identical bodies (β = 0) have nothing to couple: a coupling asked of them is solved uncoupled,
+// and says so in the log and the run file's `left_out`; where the scene is one circle under
+// torsion, `auto` keeps the rings (before, the coupling moved it to the 2D grid without a word).
+TEST(Coupling, BetaZeroIsSolvedUncoupledAndSaysSo) {
+  for (const char* coupling : {"goodman", "full"}) {
+    const std::string text =
+        std::string("bodies:\n  - {E: 207.0e9, nu: 0.3}\n  - {E: 207.0e9, nu: 0.3}\nfriction: 0.1\n") +
+        "contact:\n  hertz: {R1: 0.025, P: 9600.0}\ngrid: {n: 16}\nsolver: {coupling: " + coupling +
+        "}\nhistory:\n  control: moment\n  segments:\n    - ramp: {to: 0.3, steps: 2}\n";
+    Simulation sim(parse_scene(text, "beta0.yaml"));
+    EXPECT_EQ(sim.coupling(), Coupling::none) << coupling;
+    EXPECT_EQ(sim.method(), Method::axisym) << coupling;
+    EXPECT_EQ(sim.loading(), nullptr) << coupling;
+    const std::filesystem::path d = temp_dir("coupling", std::string("beta0_") + coupling);
+    const std::string scene = write_file(d / "s.yaml", text), h5 = (d / "s.h5").string();
+    const CommandResult r = capture(std::string(TORSLIP_BINARY) + " run " + scene + " -o " + h5 + " --csv " +
+                                    (d / "s.csv").string() + " 2>&1");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("the normal and tangential problems are uncoupled"), std::string::npos)
+        << r.output;
+    const File f(h5);
+    EXPECT_NE(string_attribute(f.id, "/", "left_out").find("Dundurs' beta = 0"), std::string::npos);
+    std::filesystem::remove_all(d);
   }
 }

@@ -19,7 +19,9 @@ Coupling resolved_coupling(const SceneConfig& scene) {
   // auto couples only where it can: the cone method, without wear.
   const bool can = (s.method == Method::cone || s.method == Method::automatic) && !scene.wear;
   if (c == Coupling::automatic) c = profile && dissimilar && can ? Coupling::full : Coupling::none;
-  if (c == Coupling::none) return c;
+  // Identical bodies (β = 0) have nothing to couple: solved uncoupled (the rings where they apply),
+  // and coupling_notice says so.
+  if (c == Coupling::none || !dissimilar) return Coupling::none;
   if (c == Coupling::full && !profile)
     throw InputError(s.coupling_mark, "solver.coupling",
                      "full coupling needs the pressure from a normal solve (contact.profile); a prescribed "
@@ -34,8 +36,22 @@ Coupling resolved_coupling(const SceneConfig& scene) {
   return c;
 }
 
+std::string coupling_left_out(const SceneConfig& scene) {
+  const Coupling asked = scene.solver.coupling;
+  if (dundurs_beta(scene.body1, scene.body2) != 0.0 || asked == Coupling::none ||
+      asked == Coupling::automatic)
+    return "";
+  return std::string("the coupling (solver.coupling: ") + coupling_words[static_cast<int>(asked)] +
+         "): Dundurs' beta = 0 (the bodies' (1 - 2 nu)/G are equal), so the normal and tangential problems "
+         "are uncoupled and are solved as such, without a loading stage";
+}
+
 std::string coupling_notice(const SceneConfig& scene, Coupling coupling) {
   const double beta = dundurs_beta(scene.body1, scene.body2);
+  if (const std::string left = coupling_left_out(scene); !left.empty())
+    return "coupling: none (Dundurs' beta = 0: the normal and tangential problems are uncoupled; "
+           "solver.coupling: " +
+           std::string(coupling_words[static_cast<int>(scene.solver.coupling)]) + " has nothing to couple)";
   if (beta == 0.0 && coupling == Coupling::none) return "";
   std::ostringstream m;
   m.precision(4);

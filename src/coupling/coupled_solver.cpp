@@ -53,6 +53,19 @@ std::string find_twist(const std::function<std::optional<double>(double)>& f, do
   return "";
 }
 
+// A contact of one loaded element (or none) carries no moment whatever the twist: a moment target
+// of 0 leaves the twist undetermined (the moment equation 0 = 0, its residual 0/0), so the step is
+// solved at the twist held. Any other target is returned unchanged.
+StepTarget held_if_no_lever(const Eigen::VectorXd& P, const ContactState& previous,
+                            const StepTarget& target) {
+  if (target.control != Control::moment || target.value != 0.0 || (P.array() > 0.0).count() > 1)
+    return target;
+  StepTarget held = target;
+  held.control = Control::twist;
+  held.value = previous.motion.twist;
+  return held;
+}
+
 }  // namespace
 
 CoupledStepSolver::CoupledStepSolver(ContactProblem& problem, std::unique_ptr<StepSolver> inner,
@@ -77,7 +90,7 @@ StepReport CoupledStepSolver::solve_passes(const ContactState& previous, const S
     const Eigen::VectorXd P_new = contact_.normal_forces(load_, F_gap);
     problem_.set_normal_forces(P_new);
     problem_.imposed_slip = contact_.pressure_slip(P_old, P_new);
-    report = inner_->solve(previous, target, next);
+    report = inner_->solve(previous, held_if_no_lever(P_new, previous, target), next);
     iterations += report.iterations;
     linear += report.linear_iterations;
     next.P = P_new;

@@ -52,6 +52,17 @@ Eigen::VectorXd initial_pressure(const Eigen::VectorXd& g0, double P, double cel
   return p;
 }
 
+// The deflection of a cell under its own unit pressure (m/Pa): the scale of the step that lets
+// overlapping cells in where the cells with pressure give no conjugate direction.
+double self_compliance(const NormalOperator& K) {
+  const WindowLattice& L = K.lattice();
+  const Eigen::Index c = static_cast<Eigen::Index>(L.ny / 2) * L.nx + L.nx / 2;
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(L.cells()), u(L.cells());
+  e[c] = 1.0;
+  K.apply(e, u);
+  return u[c];
+}
+
 }  // namespace
 
 NormalResidual normal_residual(const NormalOperator& K, const Eigen::VectorXd& g0, double P,
@@ -96,7 +107,7 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
     double G = 0.0;
     for (Eigen::Index k = 0; k < N; ++k)
       if (p[k] > 0.0) G += g[k] * g[k];
-    const double beta = conjugate ? G / G_old : 0.0;
+    const double beta = conjugate && G_old > 0.0 ? G / G_old : 0.0;
     for (Eigen::Index k = 0; k < N; ++k) t[k] = p[k] > 0.0 ? g[k] + beta * t[k] : 0.0;
     G_old = G;
     K.apply(t, r);
@@ -108,7 +119,9 @@ NormalSolution solve_normal(const NormalOperator& K, const Eigen::VectorXd& g0, 
     double gt = 0.0, rt = 0.0;
     for (Eigen::Index k = 0; k < N; ++k)
       if (p[k] > 0.0) gt += g[k] * t[k], rt += (r[k] - r_mean) * t[k];
-    const double tau = rt > 0.0 ? gt / rt : 0.0;
+    // A gap uniform on the cells with pressure (a contact of one cell) gives no direction: the
+    // overlapping cells then enter with the step that would close a lone cell's overlap.
+    const double tau = rt > 0.0 ? gt / rt : (G > 0.0 ? 0.0 : 1.0 / self_compliance(K));
     // The step, p >= 0 kept; cells that overlap without pressure enter with a steepest step.
     bool entered = false, clipped = false;
     for (Eigen::Index k = 0; k < N; ++k) {

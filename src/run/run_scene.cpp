@@ -54,6 +54,7 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
     left_out.push_back("the traction field (not in output.fields)");
   else if (!scene.output.state)
     left_out.push_back("the state field (not in output.fields)");
+  if (std::string c = coupling_left_out(scene); !c.empty()) left_out.push_back(c);
   return left_out;
 }
 
@@ -309,7 +310,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   const Attributes attrs = run_attributes(scene, sim, left_out);
   const OutputConfig& o = scene.output;
   // Where the load or the worn shape changes, the pressure is a field of every step; else one array.
-  const bool pressure_per_step = o.pressure && scene.history.varying_load;
+  const bool pressure_per_step = o.pressure && sim.pressure_changes();
   const FieldsRequest fields{o.traction,         o.state,
                              o.compression,      o.slip,
                              o.slip_accumulated, o.dissipation_density,

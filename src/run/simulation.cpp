@@ -248,6 +248,10 @@ void Simulation::set_up_grid_solver(const Compliance& compliance) {
     loading_ = std::make_unique<LoadingStage>(couple_solver(scene_, *problem_, *coupled_, solver_));
     coupled_solver_ = static_cast<CoupledStepSolver*>(solver_.get());
     if (scene_.history.varying_load) coupled_solver_->set_load(load_);
+    // The grid holds the normal forces the history starts from (the run file's /grid/P): those the
+    // loading stage left, which under full coupling the tractions have changed.
+    grid_.P = loading_->state.P;
+    grid_.pressure = pressure_ = grid_.P.cwiseQuotient(grid_.area);
     max_moment_ = problem_->max_moment;
     gross_slip_centre_ = problem_->gross_slip_centre;
   }

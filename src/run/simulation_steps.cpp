@@ -159,8 +159,12 @@ bool Simulation::solve_target(const Target& tg, const StepTarget& from, const St
   d.slip = &step_slip_;
   d.work = &step_work_;
   if (scene_.history.varying_load) d.contact_area = &load_area_, d.pressure = &pressure_;
-  if (coupled_) d.contact_area = &(load_area_ = loaded_area(grid_, state_));  // full: the contact moves
   if (normal_) d.normal_force = &normal_->force();
+  if (coupled_) {  // the normal forces the tangential solve used (full: the contact moves)
+    d.contact_area = &(load_area_ = loaded_area(grid_, state_));
+    d.normal_force = &state_.P;
+    d.pressure = &(pressure_ = state_.P.cwiseQuotient(grid_.area));
+  }
   d.wear = wear_.get();
   d.cycle = cycles_done_;
   d.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -25,12 +25,16 @@ namespace torslip {
 struct ProfileContact;
 
 // solver.coupling as it applies to the scene: automatic is full for a profile contact of
-// dissimilar bodies (β ≠ 0) on the cone method without wear, none otherwise. Throws InputError at
-// solver.coupling for full on a prescribed pressure, and for a coupling with a solver or history that cannot
-// carry it.
+// dissimilar bodies (β ≠ 0) on the cone method without wear, none otherwise; any setting is none
+// for identical bodies (β = 0), whose problems are uncoupled. Throws InputError at
+// solver.coupling (dissimilar bodies) for full on a prescribed pressure, and for a coupling with a solver or
+// history that cannot carry it.
 Coupling resolved_coupling(const SceneConfig& scene);
-// What the log says about the coupling ("" for identical bodies left at none).
+// What the log says about the coupling ("" for identical bodies left at none or auto).
 std::string coupling_notice(const SceneConfig& scene, Coupling coupling);
+// The run's `left_out` entry for a coupling asked of identical bodies (β = 0: nothing to couple,
+// solved uncoupled); "" otherwise.
+std::string coupling_left_out(const SceneConfig& scene);
 
 // A profile contact's grid for the coupled problem: the cells with pressure and a ring of `margin`
 // cells round them (normal force 0 there), where the coupled contact may grow.

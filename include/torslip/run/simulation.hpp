@@ -126,6 +126,9 @@ class Simulation {
   // final state is the history's start).
   Coupling coupling() const { return coupling_; }
   const LoadingStage* loading() const { return loading_.get(); }
+  // Whether the elements' normal forces change from step to step: with the history's load, and
+  // under full coupling with the tractions too (the run file then records the pressure per step).
+  bool pressure_changes() const { return scene_.history.varying_load || coupling_ == Coupling::full; }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
