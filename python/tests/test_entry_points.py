@@ -47,6 +47,10 @@ SHORTER = {
     "configs/validation/steel_glass_torsion.yaml": lambda d: (
         d["solver"].update(loading_steps=3),
         d["history"].update(segments=[{"ramp": {"to": 2.0e-4, "steps": 2}}, {"ramp": {"to": 0.0, "steps": 1}}])),
+    # 4 s (12 s of three runs): 35 loads with full coupling from a one-element contact; the first
+    # six (the loading stage's one step and five of the P channel) keep the small start.
+    "configs/validation/spence35.yaml": lambda d: d["history"]["segments"][0]["table"].update(
+        values=d["history"]["segments"][0]["table"]["values"][:5]),
 }
 
 # Refused before any step: with the address space capped as tests/test_extreme_program.cpp caps
