@@ -48,8 +48,9 @@ DeckRun run_deck(double h) {
   r.first_contact = static_cast<int>((first.P.array() > 0.0).count());
   r.stick_ratio.push_back(stick_ratio(sim.grid(), first));
   std::string message;
-  const RunStatus status = sim.run(
-      [&](const StepData& d) { r.stick_ratio.push_back(stick_ratio(sim.grid(), *d.state)); }, nullptr, message);
+  const RunStatus status =
+      sim.run([&](const StepData& d) { r.stick_ratio.push_back(stick_ratio(sim.grid(), *d.state)); }, nullptr,
+              message);
   EXPECT_EQ(status, RunStatus::done) << message;
   // Hertz on the rigid flat: E* = E/(1 − ν²) = 1 MPa, a = (3PR/4E*)^(1/3), p0 = 3P/(2π a²).
   const double P = std::pow(35.0 / 45.0, 3), a = std::cbrt(3.0 * P * 0.12148 / 4.0e6);
@@ -75,9 +76,10 @@ TEST(Spence, CONTACTDeckFromItsFirstLoad) {
       EXPECT_NEAR(r.stick_ratio[k], 0.5, 0.02) << "h = " << h << ", load " << k + 1;
       lo = std::min(lo, r.stick_ratio[k]), hi = std::max(hi, r.stick_ratio[k]);
     }
-    std::printf("[spence35] h = %.1f mm: c/a %.4f .. %.4f over loads 26-35, %.4f at the 35th; centre "
-                "pressure %.3f p0 (Hertz)\n",
-                h * 1e3, lo, hi, r.stick_ratio.back(), r.centre_over_hertz);
+    std::printf(
+        "[spence35] h = %.1f mm: c/a %.4f .. %.4f over loads 26-35, %.4f at the 35th; centre "
+        "pressure %.3f p0 (Hertz)\n",
+        h * 1e3, lo, hi, r.stick_ratio.back(), r.centre_over_hertz);
     // CONTACT's figure, to its 2-digit print and a per cent of the centre's digitisation.
     EXPECT_NEAR(r.centre_over_hertz, 1.31, 0.02) << "h = " << h;
   }
