@@ -25,23 +25,14 @@ namespace {
 using testing::num;
 
 // The cycle table's series of a scene run through Simulation::run, as the program's recorder
-// holds it (a Hertz contact: P is the target's).
+// holds it.
 LoopSeries record(const SceneConfig& scene) {
   Simulation sim(scene);
-  const ContactGrid& g = sim.grid();
-  LoopSeries s;
-  s.append(start_loop_sample(scene, g));
+  LoopRecorder recorder(sim);
   std::string message;
-  const RunStatus status = sim.run(
-      [&](const StepData& d) {
-        double stick = 0.0;
-        for (int k = 0; k < g.size(); ++k)
-          if (!d.state->slip[k]) stick += g.area[k];
-        s.append(step_loop_sample(d, d.target.side[side_normal], stick / g.area.sum()));
-      },
-      nullptr, message);
+  const RunStatus status = sim.run(std::ref(recorder), nullptr, message);
   EXPECT_EQ(status, RunStatus::done) << message;
-  return s;
+  return recorder.series();
 }
 
 // Ramps of the moment through `points` (fractions of M_max), steps of at most `step` M_max each.

@@ -29,4 +29,13 @@ LoopSample step_loop_sample(const StepData& d, double P, double stick_fraction) 
   return s;
 }
 
+LoopRecorder::LoopRecorder(const Simulation& sim)
+    : row_(sim), load_column_(column_index(series_columns(sim), "P")) {
+  series_.append(start_loop_sample(sim.scene(), sim.grid()));
+}
+
+void LoopRecorder::add(const StepData& d, const std::vector<double>& row) {
+  series_.append(step_loop_sample(d, row[load_column_], row[stick_fraction_column]));
+}
+
 }  // namespace torslip

@@ -167,16 +167,14 @@ class StepRecorder {
         traction_area_(sim.method() == Method::axisym
                            ? grid_.area
                            : Eigen::VectorXd::Constant(grid_.size(), grid_.h * grid_.h)),
-        load_column_(column_index(series_columns(sim), "P")) {
-    loops_.append(start_loop_sample(scene_, grid_));
-  }
+        loops_(sim) {}
 
   void operator()(const StepData& d) {
     const ContactState& state = *d.state;
     const bool gross_slip = every_element_slips(state);
     const std::vector<double> row = series_row_(d);
     dissipation_ = d.dissipation;
-    loops_.append(step_loop_sample(d, row[load_column_], row[stick_fraction_column]));
+    loops_.add(d, row);
     const Eigen::VectorXd* tr = nullptr;
     if (scene_.output.traction) {
       for (int k = 0; k < grid_.size(); ++k)
@@ -189,9 +187,9 @@ class StepRecorder {
     report_.step(d, gross_slip);
   }
 
-  double dissipation() const { return dissipation_; }  // cumulative, J, at the last step recorded
-  std::size_t steps() const { return steps_; }         // steps recorded
-  const LoopSeries& loops() const { return loops_; }   // the cycle table's samples, start included
+  double dissipation() const { return dissipation_; }          // cumulative, J, at the last step recorded
+  std::size_t steps() const { return steps_; }                 // steps recorded
+  const LoopSeries& loops() const { return loops_.series(); }  // the cycle table's samples
 
  private:
   // The slip fields asked for: the step's slip, and the running sums of its magnitude and of
@@ -225,11 +223,7 @@ class StepRecorder {
   Eigen::VectorXd slip_sum_, work_density_;  // running sums per element: m, J/m²
   double dissipation_ = 0.0;
   std::size_t steps_ = 0;
-  LoopSeries loops_;
-  // The series' columns the cycle table samples: the contact's stick fraction (always the 11th)
-  // and the normal load.
-  static constexpr std::size_t stick_fraction_column = 10;
-  const std::size_t load_column_;
+  LoopRecorder loops_;
 };
 
 // How the run ended, into the HDF5 file's attributes; then both files are closed.
