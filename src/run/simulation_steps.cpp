@@ -44,12 +44,28 @@ bool finite_state(const ContactState& s) {
          std::isfinite(s.motion.dy);
 }
 
-// The substep's slip and frictional work, per element, into the step's sums.
-void add_slip(const ContactState& s, Outcome& out) {
-  if (s.s.size() != out.slip.size() || s.F.size() != out.slip.size()) return;
+// Element k's frictional work in the substep, J: F_k · s_k where the element slipped, never below
+// zero. Coulomb's law with its flow rule puts a slipping element's force on its friction circle
+// along its slip, so F_k · s_k = g_k |s_k| >= 0; an element that sticks dissipates nothing, and
+// its s_k is the iteration's residual (of either sign against F_k, within the tolerance), not slip.
+double element_work(const ContactState& s, Eigen::Index k) {
+  if (s.slip.size() > k && !s.slip[k]) return 0.0;
+  return std::max(0.0, s.F.segment<2>(2 * k).dot(s.s.segment<2>(2 * k)));
+}
+
+// The substep's slip and frictional work, per element, into the step's sums; returns the work,
+// J (the substep's dissipation: a sum of non-negative terms), or the solver's own sum where the
+// state has no element slips.
+double add_slip(const ContactState& s, const StepReport& rep, Outcome& out) {
+  if (s.s.size() != out.slip.size() || s.F.size() != out.slip.size()) return rep.dissipation;
   out.slip += s.s;
-  for (Eigen::Index k = 0; k < out.work.size(); ++k)
-    out.work[k] += s.F.segment<2>(2 * k).dot(s.s.segment<2>(2 * k));
+  double total = 0.0;
+  for (Eigen::Index k = 0; k < out.work.size(); ++k) {
+    const double w = element_work(s, k);
+    out.work[k] += w;
+    total += w;
+  }
+  return total;
 }
 
 // The target halfway between two (every channel at its mean).
@@ -70,11 +86,10 @@ void solve_split(StepSolver& solver, const ContactState& from, const StepTarget&
   out.iterations += rep.iterations;
   out.linear_iterations += rep.linear_iterations;
   if (rep.converged && finite_state(trial)) {
-    add_slip(trial, out);
+    out.dissipation += add_slip(trial, rep, out);
     to = std::move(trial);
     out.substeps += 1;
     out.residual = rep.residual;
-    out.dissipation += rep.dissipation;
     out.increment.twist += rep.increment.twist;
     out.increment.dx += rep.increment.dx;
     out.increment.dy += rep.increment.dy;
