@@ -142,9 +142,10 @@ std::vector<double> sphere_heights(int n, double spacing) {
   return z;
 }
 
-std::string npy_bytes(const std::vector<double>& z, int n) {
-  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(n) + ", " +
-                       std::to_string(n) + "), }";
+// NumPy's format 1.0 of `z` (stored as given) with the header's shape (rows, columns) and order.
+std::string npy_bytes(const std::vector<double>& z, int rows, int columns, bool fortran = false) {
+  std::string header = "{'descr': '<f8', 'fortran_order': " + std::string(fortran ? "True" : "False") +
+                       ", 'shape': (" + std::to_string(rows) + ", " + std::to_string(columns) + "), }";
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
   std::string out = "\x93NUMPY";
@@ -170,7 +171,7 @@ TEST_F(Config, HeightMapOfASphereGivesTheSphere) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) csv << z[j * n + i] << (i + 1 < n ? "," : "\n");
   write("sphere.csv", "# heights, m\n" + csv.str());
-  std::ofstream(dir_ / "sphere.npy", std::ios::binary) << npy_bytes(z, n);
+  std::ofstream(dir_ / "sphere.npy", std::ios::binary) << npy_bytes(z, n, n);
   const std::string base = replaced(replaced(kProfileScene, "[0.004, 0.003]", "[0.003, 0.003]"),
                                     "grid: {n: 40}", "grid: {h: 1.0e-4}");
   const ProfileContact shape = profile_contact(
@@ -188,6 +189,37 @@ TEST_F(Config, HeightMapOfASphereGivesTheSphere) {
   write("bad.csv", "0 1\n2\n");
   expect_error(replaced(base, "{ellipsoid: {Rx: 0.02, Ry: 0.05, angle: 0.3}}",
                         "{flat: {}, height_map: {file: bad.csv, spacing: 1e-5}}"),
-               (dir_ / "bad.csv").string() + ":2:0", "contact.profile.body1.height_map.file",
+               (dir_ / "bad.csv").string() + ":2:1", "contact.profile.body1.height_map.file",
                "this row has 1");
+}
+
+// A CSV height map's errors name the 1-based column of the bad word, like the scene file's.
+TEST_F(Config, HeightMapCsvErrorsNameTheOneBasedColumn) {
+  const std::string scene = with_body1("{flat: {}, height_map: {file: bad.csv, spacing: 1e-5}}");
+  const std::string where = (dir_ / "bad.csv").string();
+  write("bad.csv", "0, 1, 2\n3, x, 5\n");
+  expect_error(scene, where + ":2:4", "contact.profile.body1.height_map.file", "holds 'x', not a number");
+  write("bad.csv", "0 1 2\n  3 4\n");
+  expect_error(scene, where + ":2:3", "contact.profile.body1.height_map.file", "this row has 2 heights");
+}
+
+// numpy.save writes a transposed view in Fortran order: the same array z[iy, ix] must come out,
+// whichever order the file stores it in.
+TEST_F(Config, NpyHeightMapInFortranOrder) {
+  const int rows = 3, columns = 4;  // not square, not symmetric: a swapped index shows
+  std::vector<double> c_order, f_order(rows * columns);
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) c_order.push_back(-1e-6 * (1 + i + 10 * j));
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) f_order[i * rows + j] = c_order[j * columns + i];
+  std::ofstream(dir_ / "c.npy", std::ios::binary) << npy_bytes(c_order, rows, columns);
+  std::ofstream(dir_ / "f.npy", std::ios::binary) << npy_bytes(f_order, rows, columns, true);
+  for (const char* file : {"c.npy", "f.npy"}) {
+    const SceneConfig s =
+        parse(with_body1(std::string("{flat: {}, height_map: {file: ") + file + ", spacing: 1e-4}}"));
+    const HeightMapConfig& hm = *s.contact.profile->body1.height_map;
+    EXPECT_EQ(hm.nx, columns) << file;
+    EXPECT_EQ(hm.ny, rows) << file;
+    EXPECT_EQ(hm.heights, c_order) << file;
+  }
 }

@@ -3,10 +3,12 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace torslip::input {
@@ -21,24 +23,29 @@ void read_csv(const Reader& r, const Node& at, const std::string& key, const std
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
-    for (char& c : line)
+    for (char& c : line)  // separators become blanks, so that a word keeps its place in the line
       if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
     const std::string_view t = trim(line);
     if (t.empty() || t.front() == '#') continue;
-    std::istringstream words{std::string(t)};
-    std::string w;
-    int count = 0;
-    while (words >> w) {
+    int count = 0, first_column = 0;
+    for (std::size_t start = line.find_first_not_of(' '); start != std::string::npos;
+         start = line.find_first_not_of(' ', start)) {
+      const std::size_t end = std::min(line.find(' ', start), line.size());
+      const std::string w = line.substr(start, end - start);
+      const int column = static_cast<int>(start) + 1;  // 1-based, as the scene file's columns
+      if (count == 0) first_column = column;
       const std::optional<double> v = parse_number(w);
       if (!v)
-        throw InputError(Mark{p.string(), line_no, 0}, key, "the height map holds '" + w + "', not a number");
+        throw InputError(Mark{p.string(), line_no, column}, key,
+                         "the height map holds '" + w + "', not a number");
       hm.heights.push_back(*v);
       ++count;
+      start = end;
     }
     if (hm.ny == 0) hm.nx = count;
     if (count != hm.nx)
       throw InputError(
-          Mark{p.string(), line_no, 0}, key,
+          Mark{p.string(), line_no, first_column}, key,
           "this row has " + std::to_string(count) + " heights, the first " + std::to_string(hm.nx));
     ++hm.ny;
   }
@@ -80,20 +87,30 @@ void read_npy(const Reader& r, const Node& at, const std::string& key, const std
   if (!in.read(header.data(), length)) r.fail(at, key, p.string() + ": truncated header");
   const bool f8 = header.find("'<f8'") != std::string::npos, f4 = header.find("'<f4'") != std::string::npos;
   if (!f8 && !f4) r.fail(at, key, p.string() + ": the heights must be little-endian float64 or float32");
-  if (header.find("'fortran_order': False") == std::string::npos)
-    r.fail(at, key, p.string() + ": the array must be in C order");
+  const bool fortran = header.find("'fortran_order': True") != std::string::npos;
+  if (!fortran && header.find("'fortran_order': False") == std::string::npos)
+    r.fail(at, key, p.string() + ": the header does not say the array's order (fortran_order)");
   if (!npy_shape(header, hm.ny, hm.nx))
     r.fail(at, key, p.string() + ": the array must be two-dimensional (rows along y, x along a row)");
   const std::size_t n = static_cast<std::size_t>(hm.nx) * hm.ny;
-  hm.heights.resize(n);
+  std::vector<double> stored(n);
   if (f8) {
-    if (!in.read(reinterpret_cast<char*>(hm.heights.data()), n * 8))
+    if (!in.read(reinterpret_cast<char*>(stored.data()), n * 8))
       r.fail(at, key, p.string() + ": truncated data");
   } else {
     std::vector<float> v(n);
     if (!in.read(reinterpret_cast<char*>(v.data()), n * 4)) r.fail(at, key, p.string() + ": truncated data");
-    for (std::size_t i = 0; i < n; ++i) hm.heights[i] = v[i];
+    for (std::size_t i = 0; i < n; ++i) stored[i] = v[i];
   }
+  if (!fortran) {
+    hm.heights = std::move(stored);
+    return;
+  }
+  // Fortran order stores the columns one after the other: height (row j, column i) at i*ny + j.
+  hm.heights.resize(n);
+  for (int j = 0; j < hm.ny; ++j)
+    for (int i = 0; i < hm.nx; ++i)
+      hm.heights[static_cast<std::size_t>(j) * hm.nx + i] = stored[static_cast<std::size_t>(i) * hm.ny + j];
 }
 
 // Closes an HDF5 identifier when it leaves scope.

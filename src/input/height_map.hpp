@@ -10,10 +10,10 @@ namespace torslip::input {
 bool is_hdf5_path(const std::string& path);
 
 // Reads hm.path (relative to the scene's folder) into hm.heights, hm.nx, hm.ny: a .npy file (a 2-D
-// little-endian float64 or float32 array in C order, rows along y) by its extension, else CSV
+// little-endian float64 or float32 array z[iy, ix] in C or Fortran order) by its extension, else CSV
 // (rows of numbers separated by commas, semicolons, tabs or blanks, every row as long as the
 // first, # lines skipped). Refuses at `at` (key `key`) a file that cannot be read, at the file's
-// own line a bad number or row; fewer than 2 × 2 heights or a height that is not finite.
+// own line and 1-based column a bad number or row; fewer than 2 × 2 heights or a height that is not finite.
 void read_height_file(const Reader& r, const Node& at, const std::string& key, HeightMapConfig& hm);
 
 // The dataset hm.dataset of the HDF5 file hm.path (2-D, rows along y, any numeric type): a file
