@@ -126,3 +126,36 @@ TEST_F(HistoryFile, RunKeepsTheTimeAndTheRecord) {
   const std::vector<double> M = read_f64(f.id, "/series/M");
   EXPECT_NEAR(M.back(), -0.03, 1e-9);  // the solver tolerance 1e-10 of Σ g_k |x_k|, about 1 N·m
 }
+
+// A `columns:` file keeps every column the history reads under /records/0: the torsion column as
+// `value`, each side channel under its word, with the header's names as attributes.
+TEST_F(HistoryFile, RunKeepsEveryColumnOfAColumnsFile) {
+  write("histories/channels.csv", "t,torque,shear,load\n0,0.01,20,9600\n1,0.02,-30,9400\n2,-0.01,10,9500\n");
+  const auto run_records = [&](const std::string& columns, const std::string& name) {
+    const std::string history = "  control: {torsion: moment, x: force}\n  segments:\n    - file: {path: " +
+                                (dir_ / "histories" / "channels.csv").string() + ", columns: " + columns +
+                                "}\n";
+    SceneConfig s = parse_scene(spheres_text(8, history), name + ".yaml", dir_.string());
+    const fs::path d = temp_dir("records", name);
+    RunOptions opt;
+    opt.hdf5_path = (d / "r.h5").string();
+    opt.csv_path = (d / "r.csv").string();
+    opt.quiet = true;
+    std::ostringstream log, err;
+    EXPECT_EQ(run_scene(s, opt, log, err), RunStatus::done) << err.str();
+    return opt.hdf5_path;
+  };
+  {
+    File f(run_records("{M: torque, Fx: shear, P: load}", "all"));
+    EXPECT_EQ(read_f64(f.id, "/records/0/value"), (std::vector<double>{0.01, 0.02, -0.01}));
+    EXPECT_EQ(read_f64(f.id, "/records/0/Fx"), (std::vector<double>{20.0, -30.0, 10.0}));
+    EXPECT_EQ(read_f64(f.id, "/records/0/P"), (std::vector<double>{9600.0, 9400.0, 9500.0}));
+    EXPECT_EQ(string_attribute(f.id, "/records/0", "value_column"), "torque");
+    EXPECT_EQ(string_attribute(f.id, "/records/0", "Fx_column"), "shear");
+    EXPECT_EQ(string_attribute(f.id, "/records/0", "P_column"), "load");
+  }
+  File f(run_records("{Fx: shear}", "fx"));  // no torsion column: no `value` of NaNs
+  EXPECT_EQ(read_f64(f.id, "/records/0/Fx"), (std::vector<double>{20.0, -30.0, 10.0}));
+  EXPECT_EQ(H5Lexists(f.id, "/records/0/value", H5P_DEFAULT), 0);
+  EXPECT_EQ(string_attribute(f.id, "/records/0", "value_column"), "");
+}

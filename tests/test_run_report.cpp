@@ -120,8 +120,9 @@ TEST(RunReport, SolverFailure) {
   const std::string message = text(f, "message");
   EXPECT_EQ(message.rfind("solver failed at step 0 ", 0), 0u) << message;
   EXPECT_NE(message.find("kept 0 of 2 steps in " + r.h5 + " and " + r.csv), std::string::npos) << message;
-  // After the warning that its 6 elements across do not resolve the contact.
-  EXPECT_TRUE(r.err.ends_with("a larger grid.n)\ntorslip: " + message + "\n")) << r.err;
+  // After the warnings that its 6 elements across resolve neither the contact nor its slip annulus.
+  EXPECT_NE(r.err.find("a larger grid.n)\ntorslip: warning: "), std::string::npos) << r.err;
+  EXPECT_TRUE(r.err.ends_with(" m)\ntorslip: " + message + "\n")) << r.err;
   EXPECT_EQ(torslip::testing::shape(f, "/series/M"), std::vector<hsize_t>{0});
 }
 

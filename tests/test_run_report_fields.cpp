@@ -36,7 +36,10 @@ int run(const fs::path& d, const std::string& name, const std::string& scene) {
                           (d / (name + ".h5")).string() + " --csv " + (d / (name + ".csv")).string() +
                           " --quiet 2>&1";
   const torslip::testing::CommandResult r = torslip::testing::capture(cmd);
-  EXPECT_EQ(r.output, "") << name;
+  // Quiet but for the scene's warnings (16 across leaves the slip annulus at 0.3 N*m under 2 elements).
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);)
+    EXPECT_EQ(line.rfind("torslip: warning: ", 0), 0u) << name << ": " << line;
   return r.status;
 }
 
@@ -212,4 +215,27 @@ TEST(PressureField, EveryStepWhereTheLoadChanges) {
     EXPECT_NEAR(p[s * n + centre] / p0, 1.0, ratio * ratio / 6.0) << "step " << s;
   }
   EXPECT_LT(p[6 * n + centre], p[3 * n + centre]) << "the load fell from step 3 to 6";
+}
+
+// `left_out` names the fields output.fields leaves out: with the pressure stored it does not say
+// that no field was computed or stored.
+TEST(LeftOut, NamesTheFieldsNotAskedFor) {
+  const fs::path d = temp_dir("left_out");
+  const auto left_out = [&](const std::string& name, const std::string& output) {
+    EXPECT_EQ(run(d, name, kSpheres + "solver: {method: cone}\n" + output), 0) << name;
+    return torslip::testing::text_attribute(H5File((d / (name + ".h5")).string()), "left_out").value_or("");
+  };
+  EXPECT_EQ(left_out("none", ""),
+            "the per-element fields (output.fields asks for none): neither computed nor stored");
+  EXPECT_EQ(
+      left_out("pressure", "output: {fields: [pressure]}\n"),
+      "the fields traction, state, slip, slip_accumulated, dissipation_density (not in output.fields): not "
+      "stored");
+  EXPECT_EQ(left_out("all_but_state",
+                     "output: {fields: [traction, slip, slip_accumulated, dissipation_density, pressure]}\n"),
+            "the field state (not in output.fields): not stored");
+  EXPECT_EQ(left_out("all",
+                     "output: {fields: [traction, state, slip, slip_accumulated, dissipation_density, "
+                     "pressure]}\n"),
+            "nothing");
 }

@@ -4,6 +4,7 @@
 // (include/torslip/run/scene_checks.hpp), including the first step beyond the largest moment.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -14,6 +15,8 @@
 #include "hdf5_reading.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/history/history.hpp"
+#include "torslip/reference/closed_forms.hpp"
+#include "torslip/reference/scene_reference.hpp"
 #include "torslip/run/run_scene.hpp"
 #include "torslip/run/simulation.hpp"
 
@@ -49,10 +52,13 @@ std::string warning_at(const std::vector<std::string>& warnings, const std::stri
   return found;
 }
 
-SceneConfig spheres_on_cone(int n) {
+// The sphere pair on n elements across, ramped to `moment` (M_max = 0.524 N*m; at 0.5 N*m its
+// slip annulus, 0.6 a wide, is resolved on 8 elements across).
+SceneConfig spheres_on_cone(int n, double moment = 0.5) {
   SceneConfig s = fixture_scene("spheres.yaml");
   s.grid.n = n;
   s.solver.method = Method::cone;
+  s.history = moments({ramp(moment, 2)});
   return s;
 }
 
@@ -119,12 +125,13 @@ TEST(SceneChecks, ImplausibleSceneIsWarnedAbout) {
 }
 
 // A cycle about the value the ramp reached starts smoothly: no jump warning; a sphere on 12
-// elements across with a small a/R draws no warning at all.
+// elements across with a small a/R, loaded to 0.8 M_max (its slip annulus 0.38 a wide, 2.3
+// elements), draws no warning at all.
 TEST(SceneChecks, PlausibleSceneDrawsNoWarning) {
   SceneConfig s = spheres_on_cone(12);
   SegmentConfig c = cycle(0.02, 1, 40);
-  c.mean = 0.1;
-  s.history = moments({ramp(0.1, 4), c});
+  c.mean = 0.4;
+  s.history = moments({ramp(0.4, 4), c});
   const Simulation sim(s);
   EXPECT_TRUE(sim.warnings().empty()) << sim.warnings().front();
 }
@@ -171,4 +178,125 @@ TEST(SceneChecks, StepBeyondTheLargestMomentIsNamedAtTheStart) {
   EXPECT_TRUE(contains(attr, "key 'contact.hertz'")) << attr;
   EXPECT_TRUE(contains(attr, "key 'history.segments[2]'")) << attr;
   EXPECT_EQ(string_attribute(f.id, "/", "status"), "gross_slip");
+}
+
+namespace {
+
+// The whole number after `after` in `text`, or -1.
+int number_after(const std::string& text, const std::string& after) {
+  const std::size_t at = text.find(after);
+  return at == std::string::npos ? -1 : std::stoi(text.substr(at + after.size()));
+}
+
+// The slip-zone warning among a simulation's warnings ("" when there is none).
+std::string slip_warning(const Simulation& sim) {
+  for (const std::string& w : sim.warnings())
+    if (contains(w, "slip annulus")) return w;
+  return "";
+}
+
+}  // namespace
+
+// At half the largest moment Lubkin's slip annulus is 0.186 a wide, 1.5 elements of 2a/16: warned
+// about at `grid`, with the grid.n that puts 2 elements across it (4a/(a - c)), which draws none.
+TEST(SceneChecks, NarrowSlipAnnulusIsWarnedAboutWithTheGridThatResolvesIt) {
+  const SceneConfig probe = spheres_on_cone(16);
+  const SceneReference ref = *contact_reference(probe);
+  const double M = 0.5 * ref.max_moment, c = ref.stick_radius(M);
+  const int resolving = static_cast<int>(std::ceil(4.0 * ref.a / (ref.a - c)));
+  EXPECT_EQ(resolving, 22);  // (a - c)/a = 0.1864 (closed_forms: Lubkin)
+  const Simulation coarse(spheres_on_cone(16, M));
+  const std::string w = warning_at(coarse.warnings(), "grid");
+  EXPECT_TRUE(contains(w, "spheres.yaml:7:7: key 'grid': Lubkin's")) << w;
+  EXPECT_TRUE(contains(w, "0.5 M_max")) << w;
+  EXPECT_EQ(number_after(w, "(grid.n >= "), resolving) << w;
+  EXPECT_EQ(slip_warning(Simulation(spheres_on_cone(resolving, M))), "");
+  EXPECT_NE(slip_warning(Simulation(spheres_on_cone(resolving - 1, M))), "");
+}
+
+// The ring path counts rings across the annulus (they narrow towards the rim): 10 rings leave the
+// annulus of 0.067 M_max (0.02 a) under two, the suggested count does not.
+TEST(SceneChecks, NarrowSlipAnnulusInRingsNamesTheRings) {
+  const auto rings_scene = [](int rings) {
+    return parse_scene(spheres_text(12, "  control: moment\n  segments:\n    - ramp: {to: 0.035, steps: 2}\n",
+                                    "solver: {method: axisym, rings: " + std::to_string(rings) + "}\n"),
+                       "rings.yaml");
+  };
+  const Simulation few(rings_scene(10));
+  const std::string w = warning_at(few.warnings(), "solver.rings");
+  EXPECT_TRUE(contains(w, "rings.yaml:12:")) << w;
+  EXPECT_TRUE(contains(w, "key 'solver.rings': Lubkin's")) << w;
+  const int rings = number_after(w, "solver.rings >= ");
+  EXPECT_GT(rings, 10) << w;
+  EXPECT_EQ(slip_warning(Simulation(rings_scene(rings))), "");
+}
+
+// A tangential force of 0.3 f P leaves Cattaneo's annulus 0.112 a wide (a (1 - 0.7^(1/3))): on 12
+// across it is 0.67 elements, warned about with grid.n >= 4a/(a - c) = 36, which draws none.
+TEST(SceneChecks, NarrowCattaneoAnnulusIsWarnedAbout) {
+  const auto fx_scene = [](int n) {
+    return parse_scene(
+        spheres_text(n, "  control: {x: force}\n  segments:\n    - ramp: {to: {Fx: 288.0}, steps: 2}\n",
+                     "solver: {method: cone}\n"),
+        "fx.yaml");
+  };
+  const Simulation coarse(fx_scene(12));
+  const std::string w = warning_at(coarse.warnings(), "grid");
+  EXPECT_TRUE(
+      contains(w, "Cattaneo's stick radius at the history's largest tangential force, 288 N = 0.3 f P"))
+      << w;
+  EXPECT_EQ(number_after(w, "(grid.n >= "), 36) << w;
+  EXPECT_EQ(slip_warning(Simulation(fx_scene(36))), "");
+}
+
+// A profile contact has no closed form: the coarse estimate (a circle of its area under Hertz
+// pressure at the same M/M_max) warns at 0.02 M_max on 40 across, and says it is an estimate.
+TEST(SceneChecks, ProfileContactGetsTheCoarseEstimate) {
+  SceneConfig s = fixture_scene("profile_every_shape.yaml");
+  const double max_moment = Simulation(s).max_moment();
+  s.history = moments({ramp(0.02 * max_moment, 2)});
+  const std::string w = warning_at(Simulation(s).warnings(), "grid");
+  EXPECT_TRUE(contains(w,
+                       "a coarse estimate (the stick radius of a circle of the contact's area under Hertz "
+                       "pressure at the same M/M_max)"))
+      << w;
+  EXPECT_TRUE(contains(w, "0.02 M_max")) << w;
+}
+
+// docs/SCENE.md's grid advice ("## grid"): Lubkin's annulus width and the n = ceil(4a/(a - c)) that
+// puts 2 elements across it at 0.5, 0.2, 0.1 and 0.067 M_max; Cattaneo's at 0.3 and 0.1 f P; and
+// the default 100 rings keep 2 rings across Lubkin's annulus at 0.01 M_max.
+TEST(SceneChecks, GridAdviceOfTheDocs) {
+  const double f = 0.1, P = 1.0, a = 1.0;
+  const auto lubkin_width = [&](double share) {
+    return a - reference::lubkin_stick_radius(share * reference::lubkin_max_moment(f, P, a), f, P, a);
+  };
+  const auto across = [](double width) { return static_cast<int>(std::ceil(4.0 / width)); };
+  // M/M_max, the width the docs quote (in a) to half a unit of its last digit, n.
+  struct Row {
+    double share, width, half_unit;
+    int n;
+  };
+  for (const Row& r : {Row{0.5, 0.19, 0.005, 22}, Row{0.2, 0.064, 0.0005, 63}, Row{0.1, 0.031, 0.0005, 131},
+                       Row{0.067, 0.020, 0.0005, 198}}) {
+    EXPECT_NEAR(lubkin_width(r.share), r.width, r.half_unit) << r.share;
+    EXPECT_EQ(across(lubkin_width(r.share)), r.n) << r.share;
+  }
+  const auto cattaneo_width = [&](double share) {
+    return a - reference::cattaneo_stick_radius(share * f * P, f, P, a);
+  };
+  EXPECT_NEAR(cattaneo_width(0.3), 0.11, 0.005);
+  EXPECT_EQ(across(cattaneo_width(0.3)), 36);
+  EXPECT_NEAR(cattaneo_width(0.1), 0.035, 0.0005);
+  EXPECT_EQ(across(cattaneo_width(0.1)), 116);
+  const auto rings_scene = [](double M) {
+    return parse_scene(
+        spheres_text(
+            12, "  control: moment\n  segments:\n    - ramp: {to: " + std::to_string(M) + ", steps: 2}\n",
+            "solver: {method: axisym}\n"),
+        "rings.yaml");
+  };
+  const double max_moment = contact_reference(rings_scene(0.1))->max_moment;
+  EXPECT_EQ(slip_warning(Simulation(rings_scene(0.0105 * max_moment))), "");
+  EXPECT_NE(slip_warning(Simulation(rings_scene(0.0085 * max_moment))), "");
 }

@@ -221,6 +221,10 @@ void read_file_columns(const Reader& r, const Node& columns, const std::string& 
                  "the history file '" + name + "' has no column named '" + wanted[i].second +
                      "' in its header row");
         at.push_back(*c);
+        if (wanted[i].first == 0)
+          s.value_column = wanted[i].second;
+        else
+          s.side_columns[wanted[i].first - 1] = wanted[i].second;
       }
       continue;
     }

@@ -1,6 +1,9 @@
 // The run file's groups and attributes written when it is opened (run_file_groups.hpp).
 #include "run_file_groups.hpp"
 
+#include <cmath>
+#include <utility>
+
 #include "torslip/coupling/coupling.hpp"
 #include "torslip/wear/wear.hpp"
 
@@ -24,18 +27,52 @@ void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim) {
   }
 }
 
-// Each history file's values as read (and its times), /records/<k> for the k-th file segment of
-// the scene in the order written (inside a repeat: once).
-void write_records(Hdf5Recorder& hdf5, const std::vector<SegmentConfig>& segments, const std::string& units,
-                   int& k) {
+namespace {
+
+// The word and units of a side channel's /records dataset.
+std::pair<std::string, std::string> side_channel(const HistoryConfig& history, int side) {
+  if (side == side_normal) return {"P", "N"};
+  const bool force = (side == side_x ? history.x : history.y) == Drive::force;
+  return {std::string(force ? "F" : "d") + (side == side_x ? "x" : "y"), force ? "N" : "m"};
+}
+
+void write_records(Hdf5Recorder& hdf5, const HistoryConfig& history,
+                   const std::vector<SegmentConfig>& segments, int& k) {
+  const std::string units = history.control == Control::moment ? "N*m" : "rad";
   for (const SegmentConfig& s : segments) {
-    if (s.kind == SegmentConfig::Kind::repeat) write_records(hdf5, s.segments, units, k);
+    if (s.kind == SegmentConfig::Kind::repeat) write_records(hdf5, history, s.segments, k);
     if (s.kind != SegmentConfig::Kind::file) continue;
     const std::string group = "records/" + std::to_string(k++);
-    hdf5.write_dataset(group, "value", s.values, units,
-                       {{"path", s.path}, {"value_column", s.value_column}, {"time_column", s.time_column}});
+    // The group's attributes go with its first dataset: the path and each column's header name.
+    std::vector<std::pair<std::string, std::string>> attrs = {
+        {"path", s.path}, {"value_column", s.value_column}, {"time_column", s.time_column}};
+    for (int side = 0; side < n_sides; ++side)
+      if (!s.side_columns[side].empty())
+        attrs.push_back({side_channel(history, side).first + "_column", s.side_columns[side]});
+    const auto write = [&](const std::string& name, const std::vector<double>& v, const std::string& u) {
+      hdf5.write_dataset(group, name, v, u, attrs);
+      attrs.clear();
+    };
+    // A NaN: the file has no torsion column (a `columns:` map that does not name it).
+    if (!s.values.empty() && !std::isnan(s.values.front())) write("value", s.values, units);
+    for (int side = 0; side < n_sides; ++side) {
+      if (s.side_columns[side].empty()) continue;
+      std::vector<double> v;
+      for (const SideValues& row : s.rows_sides) v.push_back(row[side].value_or(std::nan("")));
+      write(side_channel(history, side).first, v, side_channel(history, side).second);
+    }
     if (!s.record_times.empty()) hdf5.write_dataset(group, "time", s.record_times, "s");
   }
+}
+
+}  // namespace
+
+// Each history file's values as read (and its times), /records/<k> for the k-th file segment of
+// the scene in the order written (inside a repeat: once): the torsion column as `value`, each
+// side channel a `columns:` map names under its word (Fx or dx, Fy or dy, P).
+void write_records(Hdf5Recorder& hdf5, const HistoryConfig& history) {
+  int k = 0;
+  write_records(hdf5, history, history.segments, k);
 }
 
 // A coupled run's normal loading stage, /loading/<column>: one value per loading step.

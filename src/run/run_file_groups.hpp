@@ -15,9 +15,10 @@ namespace torslip {
 // rings), rings (int64), a coupled run's dundurs_beta (float64), and a wear run's law, coefficient,
 // share and depth step.
 void write_number_attributes(Hdf5Recorder& hdf5, const Simulation& sim);
-// /records/<k> for the k-th file segment of the scene in the order written (inside a repeat: once).
-void write_records(Hdf5Recorder& hdf5, const std::vector<SegmentConfig>& segments, const std::string& units,
-                   int& k);
+// /records/<k> for the k-th file segment of the scene in the order written (inside a repeat: once):
+// `value` (the torsion column, N*m or rad, where the file gives it), the side channels a `columns:`
+// map names (Fx or dx, Fy or dy, P, each with a `column` attribute), `time` where given.
+void write_records(Hdf5Recorder& hdf5, const HistoryConfig& history);
 // /loading/<column>: one value per loading step of a coupled run (nothing without a coupling).
 void write_loading(Hdf5Recorder& hdf5, const Simulation& sim);
 

@@ -39,6 +39,28 @@ std::string output_path(const std::string& option, const std::string& from_scene
   return (std::filesystem::path("outputs") / p.stem()).string() + ext;
 }
 
+// The per-element fields output.fields does not ask for (wear_depth in a wear run only), "" when
+// it asks for every one.
+std::string fields_left_out(const SceneConfig& scene) {
+  const OutputConfig& o = scene.output;
+  std::vector<std::pair<const char*, bool>> fields = {{"traction", o.traction},
+                                                      {"state", o.state},
+                                                      {"slip", o.slip},
+                                                      {"slip_accumulated", o.slip_accumulated},
+                                                      {"dissipation_density", o.dissipation_density},
+                                                      {"pressure", o.pressure}};
+  if (scene.wear) fields.push_back({"wear_depth", o.wear_depth});
+  std::vector<std::string> missing;
+  for (const auto& [name, asked] : fields)
+    if (!asked) missing.emplace_back(name);
+  if (missing.empty()) return "";
+  if (missing.size() == fields.size())
+    return "the per-element fields (output.fields asks for none): neither computed nor stored";
+  std::string names;
+  for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+  return (missing.size() > 1 ? "the fields " : "the field ") + names + " (not in output.fields): not stored";
+}
+
 // What this run leaves out because its scene does not need it (the log says it too).
 std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulation& sim) {
   std::vector<std::string> left_out;
@@ -48,12 +70,7 @@ std::vector<std::string> left_out_parts(const SceneConfig& scene, const Simulati
                        "solved as a one-dimensional problem in rings)");
   else if (sim.problem() && sim.solver().name() == "paper-lp" && !sim.problem()->symmetry.left_out().empty())
     left_out.push_back(sim.problem()->symmetry.left_out());
-  if (!scene.output.any_field())
-    left_out.push_back("the per-element fields (output.fields asks for none): neither computed nor stored");
-  else if (!scene.output.traction)
-    left_out.push_back("the traction field (not in output.fields)");
-  else if (!scene.output.state)
-    left_out.push_back("the state field (not in output.fields)");
+  if (const std::string fields = fields_left_out(scene); !fields.empty()) left_out.push_back(fields);
   if (std::string c = coupling_left_out(scene); !c.empty()) left_out.push_back(c);
   return left_out;
 }
@@ -316,9 +333,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
         if (scene.output.pressure && !pressure_per_step)
           rec->write_dataset("fields", "pressure", {grid.pressure.data(), grid.pressure.data() + grid.size()},
                              "Pa");
-        int record = 0;
-        write_records(*rec, scene.history.segments, scene.history.control == Control::moment ? "N*m" : "rad",
-                      record);
+        write_records(*rec, scene.history);
         write_loading(*rec, sim);
         return rec;
       },

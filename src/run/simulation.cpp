@@ -86,6 +86,8 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene) {
   state_ = start_state();
   if (!wear_) planned_steps_ = targets_.size();
   warnings_ = scene_warnings(scene_, grid_, targets_);
+  for (std::string& w : slip_zone_warnings(scene_, grid_, targets_, max_moment_))
+    warnings_.push_back(std::move(w));
   if (auto notice = beyond_capacity(scene_, targets_, max_moment_)) warnings_.push_back(*notice);
   setup_time_ = std::chrono::duration<double>(clock::now() - t0).count();
 }

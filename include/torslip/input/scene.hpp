@@ -137,6 +137,8 @@ struct SegmentConfig {
   std::string path;                  // file, as written in the scene (resolved against the scene's folder)
   std::vector<double> record_times;  // file: the time column's values (s), when `time` is given
   std::string value_column, time_column;  // file: the header's names of those columns ("" without one)
+  // file with `columns:`: the header's name of each side channel's column ("" where not named)
+  std::array<std::string, n_sides> side_columns;
   // repeat
   int times = 0;
   std::vector<SegmentConfig> segments;

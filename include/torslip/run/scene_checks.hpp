@@ -22,6 +22,21 @@ inline constexpr int min_elements_across = min_resolved_across;
 std::vector<std::string> scene_warnings(const SceneConfig& scene, const ContactGrid& grid,
                                         const std::vector<Target>& targets);
 
+// Fewer elements than this across the slip annulus of the history's largest load leave the twist
+// (or displacement) and the loops' energy a few percent low.
+inline constexpr double min_slip_elements = 2.0;
+// Warnings at `grid` (or `solver.rings`) where the slip annulus a - c of the history's largest load
+// is under min_slip_elements elements (rings) wide, with the grid.h (grid.n, solver.rings) that
+// resolves it: the torsion channel's from the closed form's stick radius (Lubkin's for Hertz
+// pressure, the uniform pressure's; under moment or twist control), else under moment control a
+// coarse estimate (a circle of the contact's area, Hertz pressure for a profile contact or a
+// region of Hertz pressure, uniform pressure for another single region, at the same M/M_max); the
+// tangential force's from Cattaneo's c = a (1 - Q/(f P))^(1/3) where the pressure is Hertz's (or
+// the contact a profile) and x, y are force-controlled. Nothing where the history changes the
+// normal load or the contact is several regions.
+std::vector<std::string> slip_zone_warnings(const SceneConfig& scene, const ContactGrid& grid,
+                                            const std::vector<Target>& targets, double max_moment);
+
 // Under moment control: which segment and step first asks for |M| >= max_moment, as a message
 // that suggests twist control; nothing when every target is below it or the history is twist-driven.
 std::optional<std::string> beyond_capacity(const SceneConfig& scene, const std::vector<Target>& targets,

@@ -1,0 +1,152 @@
+// Is the slip zone of the history's largest load wider than a couple of elements? (scene_checks.hpp)
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+#include "torslip/errors.hpp"
+#include "torslip/reference/closed_forms.hpp"
+#include "torslip/reference/scene_reference.hpp"
+#include "torslip/run/scene_checks.hpp"
+
+namespace torslip {
+namespace {
+
+// The contact as a circle: its radius, load and friction coefficient, whether its pressure
+// vanishes at the rim like Hertz's, and whether these are the scene's own closed form or a coarse
+// estimate (a circle of the contact's area).
+struct Circle {
+  double a = 0.0, P = 0.0, f = 0.0;
+  bool hertz = true, exact = true;
+};
+
+std::optional<Circle> contact_circle(const SceneConfig& scene, const ContactGrid& grid) {
+  if (const std::optional<SceneReference> ref = contact_reference(scene))
+    return Circle{ref->a, ref->P, ref->f, ref->hertz, true};
+  // A coarse estimate for one contact patch: a profile contact (its pressure vanishes at the rim) or
+  // one region (with the region's pressure law).
+  const bool one_region = scene.contact.regions.size() == 1;
+  if (!scene.contact.profile && !one_region) return std::nullopt;
+  Circle c;
+  double area = 0.0, fP = 0.0;
+  for (int k = 0; k < grid.size(); ++k) {
+    if (!(grid.P[k] > 0.0)) continue;
+    area += grid.area[k], c.P += grid.P[k], fP += grid.friction[k] * grid.P[k];
+  }
+  if (!(area > 0.0) || !(c.P > 0.0)) return std::nullopt;
+  c.a = std::sqrt(area / std::acos(-1.0));
+  c.f = fP / c.P;
+  c.hertz = scene.contact.profile || scene.contact.regions[0].pressure.kind == PressureConfig::Kind::hertz;
+  c.exact = false;
+  return c;
+}
+
+// Elements (or rings) across the annulus c <= r <= a: on the ring path the rings' share of it.
+double elements_across(const ContactGrid& grid, double c, double a) {
+  if (grid.r_inner.size() == 0) return (a - c) / grid.h;
+  double n = 0.0;
+  for (int k = 0; k < grid.size(); ++k) {
+    const double lo = grid.r_inner[k], hi = grid.r_outer[k];
+    n += std::max(0.0, std::min(hi, a) - std::max(lo, c)) / (hi - lo);
+  }
+  return n;
+}
+
+// The warning for a slip annulus c <= r <= a found from `what`, when fewer than min_slip_elements
+// elements cross it, with the element size (or rings) that resolves it.
+void check_annulus(const SceneConfig& scene, const ContactGrid& grid, double c, double a,
+                   const std::string& what, std::vector<std::string>& out) {
+  const double width = a - c, across = elements_across(grid, c, a);
+  if (!(width > 0.0) || !(across < min_slip_elements)) return;
+  const bool rings = grid.r_inner.size() > 0;
+  std::ostringstream m;
+  m << std::setprecision(3) << what << ": its slip annulus a - c = " << width << " m (a = " << a << " m) is "
+    << across << (rings ? " rings" : " elements") << " wide, under " << min_slip_elements
+    << ", and the twist and the energy of its loops come out too small; ";
+  if (rings) {
+    const int n = static_cast<int>(std::ceil(grid.size() * min_slip_elements / across));
+    m << "solver.rings >= " << n << " resolves it";
+    const Mark& mark = scene.solver.rings_mark.line ? scene.solver.rings_mark : scene.grid.mark;
+    out.push_back(InputError(mark, scene.solver.rings_mark.line ? "solver.rings" : "grid", m.str()).what());
+    return;
+  }
+  const double h = width / min_slip_elements;
+  m << "grid.h <= " << h << " m";
+  if (scene.grid.n > 0) m << " (grid.n >= " << static_cast<int>(std::ceil(scene.grid.n * grid.h / h)) << ")";
+  m << " resolves it (now h = " << grid.h << " m)";
+  out.push_back(InputError(scene.grid.mark, "grid", m.str()).what());
+}
+
+// Torsion: the stick radius at the history's largest moment (or twist).
+void check_torsion(const SceneConfig& scene, const ContactGrid& grid, const std::vector<Target>& targets,
+                   double max_moment, const Circle& circle, std::vector<std::string>& out) {
+  double largest = 0.0;
+  for (const Target& t : targets) largest = std::max(largest, std::abs(t.value));
+  const bool moment = scene.history.control == Control::moment;
+  if (!(largest > 0.0) || (moment && !(largest < max_moment))) return;
+  const double a = circle.a, P = circle.P, f = circle.f;
+  std::ostringstream what;
+  what << std::setprecision(3);
+  double c = 0.0, capacity = max_moment;
+  if (circle.exact) {
+    const SceneReference ref = *contact_reference(scene);
+    capacity = ref.max_moment;  // the closed form's own M_max
+    if (moment && !(largest < capacity)) return;
+    c = moment ? ref.stick_radius(largest) : ref.stick_radius_at_twist(largest);
+    what << (circle.hertz ? "Lubkin's stick radius (Hertz pressure)"
+                          : "the stick radius under uniform pressure");
+  } else {
+    if (!moment) return;  // the coarse estimate scales the moment by M_max
+    const double share = largest / max_moment;
+    c = circle.hertz
+            ? reference::lubkin_stick_radius(share * reference::lubkin_max_moment(f, P, a), f, P, a)
+            : reference::uniform_stick_radius(share * reference::uniform_max_moment(f, P, a), f, P, a);
+    what << "a coarse estimate (the stick radius of a circle of the contact's area under "
+         << (circle.hertz ? "Hertz" : "uniform") << " pressure at the same M/M_max)";
+  }
+  what << " at the history's largest " << (moment ? "moment, " : "twist, ") << largest
+       << (moment ? " N*m = " : " rad");
+  if (moment) what << largest / capacity << " M_max";
+  check_annulus(scene, grid, c, a, what.str(), out);
+}
+
+// The tangential force: Cattaneo's stick radius c = a (1 - Q/(f P))^(1/3) at the largest |(Fx, Fy)|
+// (force-controlled channels of a contact whose pressure vanishes at the rim).
+void check_tangential(const SceneConfig& scene, const ContactGrid& grid, const std::vector<Target>& targets,
+                      const Circle& circle, std::vector<std::string>& out) {
+  if (!circle.hertz || scene.history.x != Drive::force || scene.history.y != Drive::force) return;
+  double Q = 0.0;
+  for (const Target& t : targets) Q = std::max(Q, std::hypot(t.side[side_x], t.side[side_y]));
+  if (!(Q > 0.0) || !(Q < circle.f * circle.P)) return;
+  const double c = reference::cattaneo_stick_radius(Q, circle.f, circle.P, circle.a);
+  std::ostringstream what;
+  what << std::setprecision(3)
+       << (circle.exact ? "Cattaneo's stick radius"
+                        : "a coarse estimate (Cattaneo's stick radius on a circle of the contact's area)")
+       << " at the history's largest tangential force, " << Q << " N = " << Q / (circle.f * circle.P)
+       << " f P";
+  check_annulus(scene, grid, c, circle.a, what.str(), out);
+}
+
+// Does the history change the normal load? (The estimates hold at one load.)
+bool load_changes(const std::vector<Target>& targets) {
+  for (const Target& t : targets)
+    if (t.side[side_normal] != targets.front().side[side_normal]) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> slip_zone_warnings(const SceneConfig& scene, const ContactGrid& grid,
+                                            const std::vector<Target>& targets, double max_moment) {
+  std::vector<std::string> out;
+  if (targets.empty() || grid.size() == 0 || load_changes(targets)) return out;
+  const std::optional<Circle> circle = contact_circle(scene, grid);
+  if (!circle || !(circle->a > 0.0)) return out;
+  check_torsion(scene, grid, targets, max_moment, *circle, out);
+  if (grid.r_inner.size() == 0) check_tangential(scene, grid, targets, *circle, out);
+  return out;
+}
+
+}  // namespace torslip
