@@ -43,6 +43,19 @@ def _read_sweep(path):
     return spec, scene
 
 
+def _parameter_place(path, message):
+    """'FILE:LINE:COLUMN: ' of the parameter a sweep's KeyError names (its first quoted key)."""
+    from ._scene import key_marks
+
+    with open(path) as f:
+        marks = key_marks(f.read())
+    for key, (line, column) in marks.items():
+        name = key[len("parameters.") :]
+        if key.startswith("parameters.") and (f"parameter '{name}'" in message or message.startswith(f"'{name}'")):
+            return f"{path}:{line}:{column}: "
+    return f"{path}: "
+
+
 def _client(args):
     from distributed import Client, LocalCluster
 
@@ -63,17 +76,25 @@ def _progress(done, total):
 
 def sweep_command(args):
     from ._errors import InputError
-    from ._sweep import sweep
+    from ._sweep import check_parameters, sweep
 
     spec, scene = _read_sweep(args.sweep)
     stem = os.path.splitext(os.path.basename(args.sweep))[0]
     table_path = args.table or spec.get("table") or os.path.join("outputs", stem + ".csv")
+    try:  # before a cluster is started: a parameter that names nothing is refused at once
+        check_parameters(scene, spec["parameters"], spec.get("mode", "product"))
+    except KeyError as e:
+        print(f"torslip: {_parameter_place(args.sweep, e.args[0])}{e.args[0]}", file=sys.stderr)
+        return 1
     client, cluster = _client(args)
     start = time.perf_counter()
     try:
         table = sweep(scene, spec["parameters"], client=client, out=args.out or spec.get("out"), mode=spec.get("mode", "product"), progress=_progress)
     except InputError as e:
         print(f"torslip: {e}", file=sys.stderr)
+        return 1
+    except KeyError as e:  # a parameter that names nothing in the scene: at its line of the sweep file
+        print(f"torslip: {_parameter_place(args.sweep, e.args[0])}{e.args[0]}", file=sys.stderr)
         return 1
     finally:
         client.close()

@@ -4,8 +4,9 @@ each point of a two-parameter sweep."""
 
 def fretting_map(table, x, y, path, title=None):
     """Draws table[x] against table[y]: circles where the contact kept a stick zone (partial
-    slip), crosses where all of it slipped at some step (gross slip), coloured by the energy the
-    run dissipated; runs that did not finish are grey squares. Writes the figure to `path`."""
+    slip), crosses where it slipped all over or kept at most STICK_TOLERANCE of its area in stick
+    at some step (gross slip: the table's regime column), coloured by the energy the run
+    dissipated; runs that did not finish are grey squares. Writes the figure to `path`."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -18,8 +19,8 @@ def fretting_map(table, x, y, path, title=None):
     norm = LogNorm(positive.min(), positive.max()) if len(positive) > 1 else None
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     points = None
-    for gross, marker, label in ((False, "o", "partial slip"), (True, "X", "gross slip")):
-        part = ran[ran["gross_slip"] == gross]
+    for word, marker, label in (("partial slip", "o", "partial slip"), ("gross slip", "X", "gross slip")):
+        part = ran[ran["regime"] == word]
         if len(part):
             points = ax.scatter(part[x], part[y], c=part["dissipation"].clip(lower=positive.min() if len(positive) else None),
                                 marker=marker, s=70, cmap="viridis", norm=norm, edgecolors="k", label=label)

@@ -13,6 +13,7 @@ import re
 import yaml
 
 from . import _core
+from ._errors import InputError
 
 _FLOAT = re.compile(
     r"^(?:[-+]?(?:[0-9][0-9_]*)?\.?[0-9_]*(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
@@ -107,7 +108,10 @@ def load_scene(scene, name=None):
     if isinstance(scene, _core.Scene):
         return scene
     if isinstance(scene, dict):
-        return _core.parse_scene(yaml_text(scene), name or "<dict>", os.getcwd())
+        try:
+            return _core.parse_scene(yaml_text(scene), name or "<dict>", os.getcwd())
+        except InputError as e:
+            raise with_text_number_hint(e, scene) from None
     if isinstance(scene, os.PathLike):
         return _core.load_scene(os.fspath(scene))
     if isinstance(scene, str):
@@ -176,3 +180,55 @@ def _dotted(parts):
     for p in parts:
         out += f"[{p}]" if isinstance(p, int) else ("." if out else "") + p
     return out or "the scene"
+
+
+def key_marks(text):
+    """Each dotted key of a scene's YAML text (``contact.hertz.P``, ``bodies[1].nu``) -> the line
+    and column (1-based) of its value, as the reader's messages place them."""
+    marks = {}
+
+    def walk(node, path):
+        if isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                name = f"{path}.{k.value}" if path else k.value
+                marks[name] = (v.start_mark.line + 1, v.start_mark.column + 1)
+                walk(v, name)
+        elif isinstance(node, yaml.SequenceNode):
+            for i, v in enumerate(node.value):
+                marks[f"{path}[{i}]"] = (v.start_mark.line + 1, v.start_mark.column + 1)
+                walk(v, f"{path}[{i}]")
+
+    try:
+        walk(yaml.compose(text, Loader=_Loader), "")
+    except yaml.YAMLError:
+        return {}
+    return marks
+
+
+def _value_at(scene, key):
+    """The value at a dotted key of a scene dict, or None."""
+    node = scene
+    try:
+        for part in split_key(key):
+            node = node[part]
+    except (KeyError, IndexError, TypeError):
+        return None
+    return node
+
+
+TEXT_NUMBER_HINT = (
+    "{value!r} is text in the dict, not a number: PyYAML's yaml.safe_load reads YAML 1.1, where a "
+    "number such as 210.0e9 or 1e-10 needs a dot and a sign after the e (210.0e+9) and is text "
+    "otherwise; give torslip the file itself, torslip.load_scene(path) or torslip.run(path), which "
+    "read it as the program does (YAML 1.2), or write such numbers as 210.0e+9"
+)
+
+
+def with_text_number_hint(error, scene):
+    """The reader's error on a dict scene, with a word on PyYAML where the value it refuses is a
+    number that PyYAML read as text."""
+    value = _value_at(scene, error.key) if error.key else None
+    if not (isinstance(value, str) and _FLOAT.match(value) and _no_digit_float(value) is not None):
+        return error
+    message = f"{error.message} ({TEXT_NUMBER_HINT.format(value=value)})"
+    return InputError(message, error.file, error.line, error.column, error.key)
