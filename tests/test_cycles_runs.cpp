@@ -160,17 +160,17 @@ std::string run_program(const std::string& scene_text, const std::filesystem::pa
 const std::string steel_pair =
     "bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - {E: 210.0e9, nu: 0.3}\nfriction: 0.5\n";
 
-// Mindlin's fretting loop (Fx cycled between ±0.6 f P, M = 0) through `torslip run` and `torslip
-// cycles`: the table counts the x channel's loops, each ±Q* branch half of the Cattaneo–Mindlin
-// loop energy, and no torsion rows (the recorded moment is rounding, ~1e-19 N·m).
+// Mindlin's fretting loop along y (Fy cycled between ±0.7 f P, M = 0) through `torslip run` and
+// `torslip cycles`: the table counts the y channel's loops, each ±Q* branch half of the
+// Cattaneo–Mindlin loop energy, and no torsion rows (the recorded moment is rounding, ~1e-19 N·m).
 TEST(CycleChannels, AMindlinFrettingLoopCountsTheForceChannel) {
   const std::filesystem::path dir = testing::temp_dir("cycles", "mindlin");
-  const double f = 0.5, P = 100.0, R = 0.01, Q = 30.0;
+  const double f = 0.5, P = 100.0, R = 0.01, Q = 35.0;
   const std::string h5 =
       run_program(steel_pair + "contact:\n  hertz: {R1: " + num(R) + ", P: " + num(P) +
-                      "}\ngrid: {n: 24}\nhistory:\n  control: {torsion: moment, x: force}\n  segments:\n"
-                      "    - ramp: {to: {Fx: 30.0}, steps: 10}\n"
-                      "    - cycle: {amplitude: {Fx: 30.0}, phase: {Fx: 1.5707963267948966}, cycles: 2, "
+                      "}\ngrid: {n: 24}\nhistory:\n  control: {torsion: moment, y: force}\n  segments:\n"
+                      "    - ramp: {to: {Fy: 35.0}, steps: 12}\n"
+                      "    - cycle: {amplitude: {Fy: 35.0}, phase: {Fy: 1.5707963267948966}, cycles: 2, "
                       "steps_per_cycle: 40, "
                       "shape: triangle}\nsolver: {method: cone, tolerance: 1.0e-10}\n",
                   dir);
@@ -185,13 +185,13 @@ TEST(CycleChannels, AMindlinFrettingLoopCountsTheForceChannel) {
       [&](double q) { return reference::cattaneo_displacement(q, f, P, a, S); }, Q);
   int loops = 0;
   for (std::size_t i = 0; i < table.at("channel").size(); ++i) {
-    EXPECT_EQ(table.at("channel")[i], double(channel_x));
+    EXPECT_EQ(table.at("channel")[i], double(channel_y));
     if (table.at("from_step")[i] < 0) continue;  // the first loading
     EXPECT_NEAR(table.at("range")[i], 2 * Q, 1e-12 * Q);
-    // The grid's error: the loop energy measures +6.7 %, +3.2 %, +0.33 % off at 16, 24, 48
-    // across (the slip annulus of 0.6 f P is about 0.26 a wide, 3 elements at 24 across).
+    // The grid's error: the loop energy measures +2.6 %, +2.1 %, +0.19 % off at 16, 24, 48
+    // across (the slip annulus of 0.7 f P is 0.33 a wide, 4 elements at 24 across).
     EXPECT_NEAR(table.at("energy_per_cycle")[i], W, 0.05 * W);
-    std::cout << "[ info ] Fx loop: " << 100 * (table.at("energy_per_cycle")[i] - W) / W
+    std::cout << "[ info ] Fy loop: " << 100 * (table.at("energy_per_cycle")[i] - W) / W
               << " % from Cattaneo-Mindlin\n";
     ++loops;
   }
@@ -200,10 +200,10 @@ TEST(CycleChannels, AMindlinFrettingLoopCountsTheForceChannel) {
   const std::string csv = (dir / "c.csv").string();
   const auto cli = testing::capture(std::string(TORSLIP_BINARY) + " cycles " + h5 + " -o " + csv + " 2>&1");
   ASSERT_EQ(cli.status, 0) << cli.output;
-  EXPECT_NE(cli.output.find("5 ranges in x"), std::string::npos) << cli.output;
+  EXPECT_NE(cli.output.find("5 ranges in y"), std::string::npos) << cli.output;
   std::stringstream text;
   text << std::ifstream(csv).rdbuf();
-  EXPECT_NE(text.str().find(",x,"), std::string::npos);
+  EXPECT_NE(text.str().find(",y,"), std::string::npos);
   EXPECT_EQ(text.str().find("torsion"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
