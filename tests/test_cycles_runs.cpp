@@ -2,6 +2,7 @@
 // rings), the table adds up to the run's dissipation, every driven channel is counted, and a
 // wear run's jumped cycles are rows of their own.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <cstdint>
@@ -205,6 +206,15 @@ TEST(CycleChannels, AMindlinFrettingLoopCountsTheForceChannel) {
   text << std::ifstream(csv).rdbuf();
   EXPECT_NE(text.str().find(",y,"), std::string::npos);
   EXPECT_EQ(text.str().find("torsion"), std::string::npos);
+  // A file without the table (written before there was one) is refused with the reason.
+  const hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  ASSERT_GE(H5Ldelete(file, "cycles", H5P_DEFAULT), 0);
+  H5Fclose(file);
+  const auto refused =
+      testing::capture(std::string(TORSLIP_BINARY) + " cycles " + h5 + " -o " + csv + " 2>&1");
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.output.find("no /cycles group"), std::string::npos) << refused.output;
   std::filesystem::remove_all(dir);
 }
 
