@@ -52,3 +52,18 @@ def test_a_load_channel_steps_with_its_load():
     assert report.ok and report.P == sim.targets[0]["P"]
     half = sim.step({"P": 0.5 * sim.targets[0]["P"]})
     assert half.ok and half.P == 0.5 * sim.targets[0]["P"] and half.contact_radius < report.contact_radius
+
+
+def test_a_wear_scene_driven_by_hand_jumps_after_each_stepped_cycle():
+    # The wear scene's cycle segment driven from the caller's own loop: after each period of
+    # stepped_cycle steps the cycles reached grow by the jump, as the series' cycle and jump say.
+    d = torslip._scene.scene_dict(ROOT / "configs/wear_torsion_partial_slip.yaml")
+    d["grid"], d["wear"]["cycles"] = {"n": 16}, 40
+    d.pop("output")
+    sim = torslip.Simulation(d)
+    assert sim.cycle_segment == 0 and sim.stepped_cycle == 12 and sim.cycles_total == 40
+    period = sim.targets[: sim.stepped_cycle]
+    reports = [sim.step(t) for t in period]
+    assert [r.jump for r in reports] == [0] * 11 + [1] and sim.cycles == reports[-1].cycle == 1
+    reports = [sim.step(t) for t in period]
+    assert reports[-1].jump >= 1 and sim.cycles == 1 + reports[-1].jump == reports[-1].cycle

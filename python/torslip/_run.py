@@ -164,6 +164,9 @@ class Simulation:
     dx = property(lambda self: self._sim.motion["dx"])
     dy = property(lambda self: self._sim.motion["dy"])
     cycles = property(lambda self: self._sim.cycles_reached, doc="wear: the cycles reached, those jumped over counted")
+    cycles_total = property(lambda self: self._sim.cycles_total, doc="wear: the cycles the scene runs (wear.cycles)")
+    cycle_segment = property(lambda self: self._sim.cycle_segment, doc="wear: the segment whose cycles are jumped (-1: none)")
+    stepped_cycle = property(lambda self: self._sim.stepped_cycle, doc="wear: the steps of one stepped cycle (0: none)")
 
     @property
     def traction(self):
