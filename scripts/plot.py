@@ -24,7 +24,7 @@ For every run file the following PNGs are written beside it (or into --out), nam
   wear_scar           a wearing scene's worn depth map and its profile through the centre at several cycles
   wear_pressure       its pressure profile through the centre at several cycle counts
   wear_volume         its worn volume against the dissipated energy (+ alpha x dissipation, energy law)
-  loading             a coupled run's normal loading stage: stick ratio against load (+ Spence's c/a on Hertz's
+  loading             a coupled run's normal loading stage: stick ratio against load (+ Goodman's c/a on Hertz's
                       pressure) and, where traction is recorded, step 0's radial and circumferential force / f P_k
 
 References (thin black dashed lines) are read from the file's /reference group, which torslip writes

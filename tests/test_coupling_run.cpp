@@ -91,12 +91,13 @@ TEST(Spence, StickRatioIsConstantDuringLoadingAndConverges) {
   }
 }
 
-// The same sphere on a prescribed Hertz pressure under goodman: the assumptions of the closed form
-// |β|/f = (c/a) K'(c/a) / artanh(c/a) (docs/REFERENCE_DERIVATIONS.md, "Spence"). The last loading
+// The same sphere on a prescribed Hertz pressure under goodman: the assumptions of Goodman's closed
+// form |β|/f = (c/a) K'(c/a) / artanh(c/a) (docs/REFERENCE_DERIVATIONS.md, "Goodman's
+// approximation"; not Spence's solution, whose pressure the tractions change). The last loading
 // step's c/a differs from it by the digitised stick and contact areas (bounded by half an element
 // on the radius, h/(2a)) and by the finite last step (the contact radius grows by 1/(3N) of itself
 // in the last of N steps); refining both, the error over three ratios shrinks.
-TEST(Spence, GoodmanStickRatioConvergesToTheClosedForm) {
+TEST(Goodman, StickRatioConvergesToTheClosedForm) {
   const double beta = 0.4 / 1.4;
   double previous = 1.0;
   for (const auto& [across, steps] : {std::pair{48, 16}, std::pair{96, 32}}) {
@@ -110,10 +111,10 @@ TEST(Spence, GoodmanStickRatioConvergesToTheClosedForm) {
         << "history:\n  control: twist\n  segments:\n    - hold: {steps: 1}\n";
       const auto stage = loading(parse_scene(t.str(), "spence_hertz.yaml"));
       ASSERT_EQ(stage.size(), static_cast<std::size_t>(steps));
-      const double c = stage.back().stick_ratio, exact = reference::spence_stick_ratio(ratio);
+      const double c = stage.back().stick_ratio, exact = reference::goodman_stick_ratio(ratio);
       std::printf(
-          "[spence] goodman, Hertz pressure, %d across the contact, %d steps, beta/f = %.4g: c/a %.4f, "
-          "closed form %.4f\n",
+          "[goodman] Hertz pressure, %d across the contact, %d steps, beta/f = %.4g: c/a %.4f, "
+          "Goodman closed form %.4f\n",
           across, steps, ratio, c, exact);
       EXPECT_NEAR(c, exact, 1.0 / across + 1.0 / (3.0 * steps));
       error += std::abs(c - exact);
@@ -230,8 +231,8 @@ TEST(Coupling, RunFileRecordsTheLoadingStage) {
 
 // The load channel continues the loading stage: 16 loading steps to 50 N and then the history's
 // ramp to 100 N in 16 steps are the 32 equal increments of a loading stage to 100 N, solved the
-// same way, so the stick zone they leave is the same to rounding; and it is Spence's.
-TEST(Spence, LoadChannelContinuesTheLoadingStage) {
+// same way, so the stick zone they leave is the same to rounding; and it is Goodman's closed form's.
+TEST(Goodman, LoadChannelContinuesTheLoadingStage) {
   const auto scene = [](double P, int steps, const char* history) {
     std::ostringstream t;
     t << "bodies:\n  - {E: 70.0e9, nu: 0.3}\n  - rigid\nfriction: 0.2\n"
@@ -249,13 +250,13 @@ TEST(Spence, LoadChannelContinuesTheLoadingStage) {
   ASSERT_EQ(r->rows.size(), 16u);
   const double c_channel = stick_ratio(*r->grid, r->state);
   std::printf(
-      "[spence] goodman, beta/f = 1.43: c/a %.6f (32 loading steps), %.6f (16 loading steps and 16 "
-      "steps of the P channel), closed form %.4f\n",
-      c_whole, c_channel, reference::spence_stick_ratio(1.4286));
+      "[goodman] beta/f = 1.43: c/a %.6f (32 loading steps), %.6f (16 loading steps and 16 "
+      "steps of the P channel), Goodman closed form %.4f\n",
+      c_whole, c_channel, reference::goodman_stick_ratio(1.4286));
   EXPECT_NEAR(c_channel, c_whole, 1e-9);
   EXPECT_NEAR(r->rows.back().twist, 0.0, 1e-15);
   // h = 5 µm: 43 elements across the radius at 100 N, the last increment 1/32 of the load.
-  EXPECT_NEAR(c_channel, reference::spence_stick_ratio(0.4 / 1.4 / 0.2), 1.0 / 43 + 1.0 / 96);
+  EXPECT_NEAR(c_channel, reference::goodman_stick_ratio(0.4 / 1.4 / 0.2), 1.0 / 43 + 1.0 / 96);
 }
 
 // For β = 0 the three couplings give one series also where the load rises and falls (under twist
@@ -442,4 +443,32 @@ TEST(Coupling, BetaZeroIsSolvedUncoupledAndSaysSo) {
     EXPECT_NE(string_attribute(f.id, "/", "left_out").find("Dundurs' beta = 0"), std::string::npos);
     std::filesystem::remove_all(d);
   }
+}
+
+// Wear is not solved coupled: the worn gap's normal problem is solved again at every step without
+// the tractions, so a coupling asked of a wear scene of dissimilar bodies is refused at the key
+// with that reason; for identical bodies there is nothing to couple and the scene runs uncoupled.
+TEST(Coupling, WearRefusesACouplingOfDissimilarBodies) {
+  const auto text = [](const char* body2, const char* coupling) {
+    return std::string("bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - ") + body2 +
+           "\nfriction: 0.6\ncontact:\n  profile:\n    body1: {punch: {radius: 0.5e-3}}\n"
+           "    body2: {flat: {}}\n    P: 100.0\n    window: {size: [1.2e-3, 1.2e-3]}\ngrid: {n: 12}\n"
+           "history:\n  control: {torsion: moment, x: displacement}\n  segments:\n"
+           "    - cycle: {amplitude: {dx: 5.0e-5}, cycles: 1, steps_per_cycle: 8, shape: triangle}\n"
+           "wear: {law: archard, coefficient: 1.0e-14, cycles: 4}\nsolver: {method: cone, coupling: " +
+           coupling + "}\n";
+  };
+  for (const char* coupling : {"goodman", "full"}) {
+    try {
+      Simulation sim(parse_scene(text("{E: 70.0e9, nu: 0.22}", coupling), "wear.yaml"));
+      FAIL() << coupling << " accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("wear.yaml:17:34:"), std::string::npos) << m;  // the coupling key
+      EXPECT_NE(m.find("solver.coupling"), std::string::npos) << m;
+      EXPECT_NE(m.find("without the tractions' normal displacements"), std::string::npos) << m;
+    }
+  }
+  Simulation identical(parse_scene(text("{E: 210.0e9, nu: 0.3}", "full"), "wear.yaml"));
+  EXPECT_EQ(identical.coupling(), Coupling::none);
 }

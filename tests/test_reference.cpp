@@ -468,12 +468,13 @@ TEST(Masing, MemoryErasesClosedInnerLoop) {
                        1e-14));
 }
 
-// Spence's stick ratio from its two Abel transforms, integrated numerically (docs/REFERENCE_DERIVATIONS.md,
-// "Spence"): inside the stick disc the transform of the pressure's tangential displacement, H(t) =
-// t ∫_0^{π/2} F'(t sin θ) dθ with F'(r) = r / (1 + sqrt(1 − r²)); on the slip annulus that of the
-// traction f p, K(t) = ∫_0^{sqrt(1−t²)} arccos(sqrt(t² + v²)) dv. Their slopes match at t = c/a when
-// |β|/f = −K'(c)/H'(c); central differences of step δ are good to O(δ²).
-TEST(Spence, StickRatioEquationFromTheAbelTransforms) {
+// The stick ratio of Goodman's approximation (the pressure held Hertzian) from its two Abel
+// transforms, integrated numerically (docs/REFERENCE_DERIVATIONS.md, "Goodman's approximation"): inside the
+// stick disc the transform of the pressure's tangential displacement, H(t) = t ∫_0^{π/2} F'(t sin θ) dθ with
+// F'(r) = r / (1 + sqrt(1 − r²)); on the slip annulus that of the traction f p, K(t) = ∫_0^{sqrt(1−t²)}
+// arccos(sqrt(t² + v²)) dv. Their slopes match at t = c/a when |β|/f = −K'(c)/H'(c); central differences of
+// step δ are good to O(δ²).
+TEST(Goodman, StickRatioEquationFromTheAbelTransforms) {
   const auto H = [](double t) {
     return t * torslip::testing::integrate(
                    [t](double th) {
@@ -490,29 +491,34 @@ TEST(Spence, StickRatioEquationFromTheAbelTransforms) {
   const double d = 1e-4;
   for (double c : {0.1, 0.3, 0.5, 0.7, 0.9, 0.97}) {
     const double ratio = -(K(c + d) - K(c - d)) / (H(c + d) - H(c - d));
-    EXPECT_TRUE(rel_near(ref::spence_beta_over_friction(c), ratio, 1e-6)) << "c/a = " << c;
-    EXPECT_TRUE(rel_near(ref::spence_stick_ratio(ratio), c, 1e-6)) << "c/a = " << c;
+    EXPECT_TRUE(rel_near(ref::goodman_beta_over_friction(c), ratio, 1e-6)) << "c/a = " << c;
+    EXPECT_TRUE(rel_near(ref::goodman_stick_ratio(ratio), c, 1e-6)) << "c/a = " << c;
   }
 }
 
 // The limits: full stick without mismatch, then 1 − c/a → 2 exp(−π f/|β|) (K' → π/2, artanh c ≈
 // ½ log(2/(1 − c))), and c/a → 4 exp(−|β|/f) when friction is small against the mismatch
 // (|β|/f = log(4/c) + O(c² log c)); the inverse to rounding over the range c/a can resolve.
-TEST(Spence, StickRatioLimitsAndInverse) {
-  EXPECT_EQ(ref::spence_stick_ratio(0.0), 1.0);
-  EXPECT_EQ(ref::spence_beta_over_friction(1.0), 0.0);
+// The old names (the form was called Spence's) are aliases. It is not Spence's solution: for his
+// case (β = 0.5, f = 0.2986) it gives 0.62, where he gives 0.5 (the pressure the coupling changes).
+TEST(Goodman, StickRatioLimitsAndInverse) {
+  EXPECT_EQ(ref::spence_stick_ratio(1.3), ref::goodman_stick_ratio(1.3));
+  EXPECT_EQ(ref::spence_beta_over_friction(0.4), ref::goodman_beta_over_friction(0.4));
+  EXPECT_GT(ref::goodman_stick_ratio(0.5 / 0.2986) - 0.5, 0.1);
+  EXPECT_EQ(ref::goodman_stick_ratio(0.0), 1.0);
+  EXPECT_EQ(ref::goodman_beta_over_friction(1.0), 0.0);
   for (double q : {0.2, 0.25})
-    EXPECT_TRUE(rel_near(1.0 - ref::spence_stick_ratio(q), 2.0 * std::exp(-pi / q), 1e-3));
+    EXPECT_TRUE(rel_near(1.0 - ref::goodman_stick_ratio(q), 2.0 * std::exp(-pi / q), 1e-3));
   for (double q : {15.0, 20.0, 700.0})
-    EXPECT_TRUE(rel_near(ref::spence_stick_ratio(q), 4.0 * std::exp(-q), 1e-7));
+    EXPECT_TRUE(rel_near(ref::goodman_stick_ratio(q), 4.0 * std::exp(-q), 1e-7));
   double previous = 1.0;
   for (double q = 0.3; q < 8.0; q *= 1.3) {
-    const double c = ref::spence_stick_ratio(q);
+    const double c = ref::goodman_stick_ratio(q);
     EXPECT_LT(c, previous);
-    EXPECT_TRUE(rel_near(ref::spence_beta_over_friction(c), q, 1e-9)) << q;
+    EXPECT_TRUE(rel_near(ref::goodman_beta_over_friction(c), q, 1e-9)) << q;
     previous = c;
   }
   for (double c = 0.01; c < 1.0; c += 0.07)
-    EXPECT_TRUE(rel_near(ref::spence_stick_ratio(ref::spence_beta_over_friction(c)), c, 1e-13));
-  EXPECT_THROW(ref::spence_stick_ratio(-1.0), std::domain_error);
+    EXPECT_TRUE(rel_near(ref::goodman_stick_ratio(ref::goodman_beta_over_friction(c)), c, 1e-13));
+  EXPECT_THROW(ref::goodman_stick_ratio(-1.0), std::domain_error);
 }

@@ -6,7 +6,7 @@
 # Spence's solution, c/a = 0.5 (CONTACT: 0.494 at the 35th load). The first load is the loading
 # stage (one step from zero), the other 34 the history's P channel at twist 0.
 # tests/test_coupling_spence.cpp (Spence.CONTACTDeckFromItsFirstLoad) runs it on two lattices;
-# docs/VALIDATION.md, "Spence's stick zone".
+# docs/VALIDATION.md, "Stick zones of dissimilar bodies".
 title: CONTACT's Spence deck, an elastic sphere pressed on a rigid flat in 35 loads
 bodies:
   - {E: 1.0e6, nu: 0.0}

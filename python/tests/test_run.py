@@ -46,7 +46,8 @@ def test_result_holds_grid_fields_and_reference(tmp):
 
 def test_result_holds_the_loading_stage_of_a_coupled_run(tmp):
     # goodman on a Hertz pressure: the loads j P / N, and a stick ratio below 1 that the closed form
-    # puts at 0.733 for beta/f = 1.43 (docs/REFERENCE_DERIVATIONS.md, "Spence"), to the grid's element.
+    # puts at 0.733 for beta/f = 1.43 (docs/REFERENCE_DERIVATIONS.md, "Goodman's approximation"), to the
+    # grid's element.
     scene = {
         "bodies": [{"E": 70.0e9, "nu": 0.3}, "rigid"], "friction": 0.2,
         "contact": {"hertz": {"R1": 0.01, "P": 100.0}}, "grid": {"n": 24},

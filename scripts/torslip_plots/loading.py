@@ -1,5 +1,6 @@
-"""A coupled run's normal loading stage (/loading): the stick ratio at each load against Spence's
-closed form, and the tractions the stage leaves (docs/THEORY.md, "The normal loading stage")."""
+"""A coupled run's normal loading stage (/loading): the stick ratio at each load against Goodman's
+closed form (the pressure held Hertzian), and the tractions the stage leaves (docs/THEORY.md, "The
+normal loading stage")."""
 
 import math
 
@@ -9,9 +10,9 @@ from .layout import FIGSIZE, REF_STYLE, plt, save, suptitle
 from .run import note
 
 
-def spence_beta_over_friction(c):
+def goodman_beta_over_friction(c):
     """|β|/f for the stick ratio c = c/a on Hertz's pressure: c K(sqrt(1 − c²)) / artanh c, with
-    K(sqrt(1 − c²)) = π / (2 AGM(1, c)) (docs/REFERENCE_DERIVATIONS.md, "Spence")."""
+    K(sqrt(1 − c²)) = π / (2 AGM(1, c)) (docs/REFERENCE_DERIVATIONS.md, "Goodman's approximation")."""
     if c >= 1.0:
         return 0.0
     x, y = 1.0, c
@@ -22,7 +23,7 @@ def spence_beta_over_friction(c):
     return c * math.pi / (2 * x) / math.atanh(c)
 
 
-def spence_stick_ratio(q):
+def goodman_stick_ratio(q):
     """The inverse: c/a for |β|/f = q ≥ 0 (bisection on log c; 4 exp(−q) beyond q = 600)."""
     if q <= 0.0:
         return 1.0
@@ -31,16 +32,21 @@ def spence_stick_ratio(q):
     lo, hi = math.log(4.0) - q - 40.0, 0.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        if spence_beta_over_friction(math.exp(mid)) > q:
+        if goodman_beta_over_friction(math.exp(mid)) > q:
             lo = mid
         else:
             hi = mid
     return math.exp(0.5 * (lo + hi))
 
 
+# The names these had when the form was called Spence's, kept as aliases.
+spence_beta_over_friction = goodman_beta_over_friction
+spence_stick_ratio = goodman_stick_ratio
+
+
 def plot_loading(run, outdir):
-    """Left: √(stick area / contact area) at each loading step against the load, with Spence's c/a
-    where the friction is one coefficient. Right, where step 0's traction was recorded: each loaded
+    """Left: √(stick area / contact area) at each loading step against the load, with Goodman's c/a
+    (the reference of goodman; full coupling sticks less) where the friction is one coefficient. Right, where step 0's traction was recorded: each loaded
     element's radial and circumferential force over f P_k against r/a at the first step (a hold
     step shows the loading's end state)."""
     if not run.loading:
@@ -54,7 +60,7 @@ def plot_loading(run, outdir):
     friction = run.grid.get("friction")
     if run.dundurs_beta is not None and friction is not None and np.ptp(friction[friction > 0]) == 0:
         q = abs(run.dundurs_beta) / float(friction[friction > 0][0])
-        ax.axhline(spence_stick_ratio(q), label=f"Spence, Hertz pressure (|β|/f = {q:.3g})", **REF_STYLE)
+        ax.axhline(goodman_stick_ratio(q), label=f"Goodman's form, Hertz pressure (|β|/f = {q:.3g})", **REF_STYLE)
     ax.set_xlabel("normal load P (N)")
     ax.set_ylabel("stick ratio c/a")
     ax.set_ylim(0.0, 1.05)

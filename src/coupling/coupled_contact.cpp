@@ -31,8 +31,10 @@ Coupling resolved_coupling(const SceneConfig& scene) {
                      "the coupling runs with solver.method cone only");
   if (scene.wear)
     throw InputError(s.coupling_mark.line ? s.coupling_mark : s.mark, "solver.coupling",
-                     "the coupling is not solved with wear (the worn gap's normal problem is solved "
-                     "again uncoupled at every step); a scene with `wear` takes solver.coupling: none");
+                     "the coupling is not solved with wear: the worn gap's normal problem is solved again "
+                     "at every step without the tractions' normal displacements, so a coupled wear run "
+                     "would wear on uncoupled pressures; a scene with `wear` of dissimilar bodies takes "
+                     "solver.coupling: none (auto is none there)");
   return c;
 }
 

@@ -400,11 +400,11 @@ double cattaneo_stick_radius(double Q, double f, double P, double a) {
   return x >= 1.0 ? 0.0 : a * std::cbrt(1.0 - x);
 }
 
-// ---- Spence ----
+// ---- Goodman's approximation ----
 
-double spence_beta_over_friction(double c_over_a) {
+double goodman_beta_over_friction(double c_over_a) {
   if (!(c_over_a > 0.0 && c_over_a <= 1.0))
-    throw std::domain_error("spence_beta_over_friction: c/a in (0, 1]");
+    throw std::domain_error("goodman_beta_over_friction: c/a in (0, 1]");
   if (c_over_a == 1.0) return 0.0;
   // K(k') with k' = sqrt(1 − c²) is π / (2 AGM(1, c)): no cancellation near c = 0 or c = 1.
   double x = 1.0, y = c_over_a;
@@ -416,8 +416,8 @@ double spence_beta_over_friction(double c_over_a) {
   return c_over_a * (pi / (2.0 * x)) / std::atanh(c_over_a);
 }
 
-double spence_stick_ratio(double beta_over_friction) {
-  if (!(beta_over_friction >= 0.0)) throw std::domain_error("spence_stick_ratio: |beta|/f >= 0");
+double goodman_stick_ratio(double beta_over_friction) {
+  if (!(beta_over_friction >= 0.0)) throw std::domain_error("goodman_stick_ratio: |beta|/f >= 0");
   if (beta_over_friction == 0.0) return 1.0;
   // |β|/f = log(4 / c) + O(c² log c): exact in double precision here, and exp(mid) below would underflow.
   if (beta_over_friction > 600.0) return 4.0 * std::exp(-beta_over_friction);
@@ -426,7 +426,7 @@ double spence_stick_ratio(double beta_over_friction) {
   double lo = std::min(-1.0, std::log(4.0) - beta_over_friction - 40.0), hi = 0.0;
   for (int i = 0; i < 200 && hi - lo > 1e-15 * std::max(1.0, std::abs(lo)); ++i) {
     const double mid = 0.5 * (lo + hi);
-    (spence_beta_over_friction(std::exp(mid)) > beta_over_friction ? lo : hi) = mid;
+    (goodman_beta_over_friction(std::exp(mid)) > beta_over_friction ? lo : hi) = mid;
   }
   return std::exp(0.5 * (lo + hi));
 }

@@ -60,13 +60,20 @@ double cattaneo_displacement(double Q, double f, double P, double a, double S);
 // Stick radius c = a (1 − |Q|/(fP))^(1/3) (0 at |Q| ≥ f P).
 double cattaneo_stick_radius(double Q, double f, double P, double a);
 
-// ---- Spence: a sphere pressed on a flat with friction, dissimilar bodies (Dundurs' β) ----
+// ---- Goodman's approximation: a sphere pressed on a flat with friction, dissimilar bodies ----
 // Under monotonic normal loading the stick radius is a fixed fraction of the contact radius. With
-// the pressure Hertz's (the tractions' normal displacements neglected, the goodman coupling) the
-// fraction c/a solves |β|/f = (c/a) K'(c/a) / artanh(c/a), K' the complete elliptic integral of
-// the first kind of modulus sqrt(1 − c²/a²): 1 at β = 0, → 4 exp(−|β|/f) as |β|/f → ∞.
-double spence_beta_over_friction(double c_over_a);     // |β|/f for a stick ratio in (0, 1]
-double spence_stick_ratio(double beta_over_friction);  // c/a for |β|/f ≥ 0
+// the pressure held Hertzian (the tractions' normal displacements neglected: Goodman's
+// approximation, the goodman coupling) the fraction c/a solves |β|/f = (c/a) K'(c/a) / artanh(c/a),
+// K' the complete elliptic integral of the first kind of modulus sqrt(1 − c²/a²): 1 at β = 0,
+// → 4 exp(−|β|/f) as |β|/f → ∞. It is not Spence's (1975) solution, whose pressure the tractions
+// change (for β = 0.5, f = 0.2986 he gives c/a = 0.5, this form 0.62).
+double goodman_beta_over_friction(double c_over_a);     // |β|/f for a stick ratio in (0, 1]
+double goodman_stick_ratio(double beta_over_friction);  // c/a for |β|/f ≥ 0
+// The names these had before (the form was called Spence's), kept as aliases.
+inline double spence_beta_over_friction(double c_over_a) { return goodman_beta_over_friction(c_over_a); }
+inline double spence_stick_ratio(double beta_over_friction) {
+  return goodman_stick_ratio(beta_over_friction);
+}
 
 // ---- Masing's rule with Jäger's memory (any odd virgin curve γ_v(M)) ----
 // Twist along a branch that started at the reversal (M_r, γ_r): γ_r ± 2 γ_v(|M − M_r|/2).
