@@ -35,14 +35,24 @@ class BetweenSteps {
     return false;
   }
 
+  // After each recorded step: the steps to go as the run estimates them (with wear the jumps to
+  // come decide how many cycles are stepped), so that the next call's total is done + those.
+  void recorded(const StepData& d) {
+    recorded_ = d.index + 1;
+    total_ = recorded_ + d.steps_left;
+  }
+
   // Raises what stopped the run, if anything did (with the GIL held).
   void raise_pending() {
     if (pending_) throw std::move(*pending_);
   }
 
+  std::size_t steps() const { return recorded_; }  // the steps recorded
+  std::size_t total() const { return total_; }
+
  private:
   py::object on_step_;
-  std::size_t total_, done_ = 0;
+  std::size_t total_, done_ = 0, recorded_ = 0;
   std::optional<py::error_already_set> pending_;
 };
 
@@ -54,6 +64,7 @@ py::dict run_into_files(const SceneConfig& scene, const std::string& hdf5, const
   options.hdf5_path = hdf5;
   options.csv_path = csv;
   options.interrupted = std::ref(hook);
+  options.recorded = [&hook](const StepData& d) { hook.recorded(d); };
   std::ostringstream log, err;
   RunStatus status = RunStatus::done;
   {
@@ -65,6 +76,8 @@ py::dict run_into_files(const SceneConfig& scene, const std::string& hdf5, const
   out["status"] = status_name(status);
   out["log"] = log.str();
   out["errors"] = err.str();
+  out["steps"] = hook.steps();
+  out["total"] = hook.total();
   return out;
 }
 

@@ -178,3 +178,17 @@ def test_warnings_and_an_early_stop_as_the_program_says_them(tmp, monkeypatch):
     assert result.warnings == printed
     assert torslip.Simulation(config).warnings == printed
     assert result.status == "gross_slip" and result.steps == 44 and "beyond the largest moment" in result.message
+
+
+def test_progress_of_a_wear_run_counts_the_steps_it_solves():
+    # A wear run steps its cycle segment's period again after each jump: the progress total is the
+    # steps it takes (the run's estimate after each step), never fewer than those done, and the
+    # last call is (steps, steps). It was the history's 12 targets, with done going on to 108.
+    scene = torslip._scene.scene_dict(ROOT / "configs/wear_torsion_partial_slip.yaml")
+    scene["grid"], scene["wear"]["cycles"] = {"n": 16}, 300
+    scene.pop("output")
+    calls = []
+    result = torslip.run(scene, progress=lambda done, total: calls.append((done, total)))
+    assert result.steps > 12 and calls[-1] == (result.steps, result.steps)
+    assert all(done <= total for done, total in calls)
+    assert [done for done, _ in calls] == list(range(result.steps + 1))

@@ -26,7 +26,9 @@ def run(scene, output=None, progress=None, csv=None):
               ``torslip run`` writes them
     csv       a path for the CSV as well (with output a path or None)
     progress  None, True (a line on stderr) or a callable progress(done, total) called before
-              each step and once at the end; an exception it raises stops the run there
+              each step and once at the end; total is the steps the run takes, with wear an
+              estimate from the last step on (the jumps decide how many cycles are stepped), and
+              done at the end; an exception it raises stops the run there
     Returns a Result; a run that stops early (gross slip, a failed step) says so in its status.
     Ctrl-C (KeyboardInterrupt) stops the run between two steps; a kept file then holds every
     finished step and the status 'interrupted'. Raises InputError for a bad scene.
@@ -45,9 +47,9 @@ def run(scene, output=None, progress=None, csv=None):
     try:
         ended = _core.run_scene(scene, h5, csv_path, on_step)
         h5, csv_path = h5 or _default_path(scene, "file", ".h5"), csv_path or _default_path(scene, "csv", ".csv")
-        if on_step is not None:
-            total = len(_core.targets(scene)[0])
-            on_step(total if ended["status"] == "done" else _steps_in(csv_path), total)
+        if on_step is not None:  # the steps done, of those a run that ends is (with wear: the stepped ones)
+            done = ended["steps"]
+            on_step(done, done if ended["status"] == "done" else ended["total"])
         text = ended["log"] + ended["errors"]
         if not output:  # the temporary files are gone: the log does not name them
             text = "".join(line for line in text.splitlines(True) if not line.startswith("  wrote "))
@@ -63,11 +65,6 @@ def _default_path(scene, kind, ext):
         return own
     stem = os.path.splitext(os.path.basename(scene.path or "scene"))[0]
     return os.path.join("outputs", stem + ext)
-
-
-def _steps_in(csv_path):
-    with open(csv_path) as f:
-        return max(sum(1 for _ in f) - 1, 0)
 
 
 @dataclass

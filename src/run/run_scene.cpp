@@ -349,7 +349,12 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   std::string message;
   RunStatus status = RunStatus::done;
   try {
-    status = sim.run(std::ref(record), opt.interrupted, message);
+    status = sim.run(
+        [&](const StepData& d) {
+          record(d);
+          if (opt.recorded) opt.recorded(d);
+        },
+        opt.interrupted, message);
   } catch (const std::exception& e) {
     // Say in the file how the run ended, where the file can still be written.
     report.finish();

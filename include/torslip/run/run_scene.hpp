@@ -17,6 +17,9 @@ struct RunOptions {
   bool quiet = false;     // no progress and no summary (errors are still printed)
   // Polled between steps: returning true stops the run cleanly (SIGINT/SIGTERM).
   std::function<bool()> interrupted;
+  // Called with each step once it is recorded in both files (the Python module's progress: the
+  // steps done and StepData::steps_left, the estimate of those to go); may be empty.
+  std::function<void(const StepData&)> recorded;
   // The progress line (ProgressLine), nullptr for none: rewritten in place where `terminal`, else
   // a new line every progress_interval seconds (none for a run that ends within the first).
   std::ostream* progress = nullptr;
