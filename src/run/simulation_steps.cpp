@@ -230,6 +230,7 @@ RunStatus Simulation::run_target(const Target& tg, std::size_t at, std::size_t i
   }
   d.cycles = cycles_total_;
   d.steps_left = at == driven_step ? 0 : steps_left(at);
+  if (at != driven_step) last_target_ = at, last_step_ = index;
   if (on_step) on_step(d);
   return RunStatus::done;
 }
@@ -249,9 +250,15 @@ std::size_t Simulation::steps_left(std::size_t i) const {
 RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
                           const std::function<bool()>& interrupted, std::string& message) {
   restart();
-  StepTarget reached = step_target(scene_.history, Target{});
-  std::size_t index = 0;
-  for (std::size_t i = 0; i < targets_.size(); ++i) {
+  last_target_ = last_step_ = driven_step;
+  return walk(0, 0, on_step, interrupted, message);
+}
+
+RunStatus Simulation::walk(std::size_t first, std::size_t index,
+                           const std::function<void(const StepData&)>& on_step,
+                           const std::function<bool()>& interrupted, std::string& message) {
+  StepTarget reached = step_target(scene_.history, first == 0 ? Target{} : targets_[first - 1]);
+  for (std::size_t i = first; i < targets_.size(); ++i) {
     if (!wear_ || targets_[i].segment != cycle_segment_) {
       const RunStatus s = run_target(targets_[i], i, index++, false, reached, on_step, interrupted, message);
       if (s != RunStatus::done) return s;

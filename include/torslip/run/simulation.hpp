@@ -18,7 +18,8 @@ struct RingProblem;
 struct ProfileContact;
 class ProfileNormal;
 class WearModel;
-struct StepSums;  // a step's solve, summed over its substeps (src/run/simulation_steps.cpp)
+struct StepSums;    // a step's solve, summed over its substeps (src/run/simulation_steps.cpp)
+struct Checkpoint;  // torslip/checkpoint/checkpoint.hpp
 class CoupledContact;
 class CoupledStepSolver;
 struct LoadingStage;
@@ -137,6 +138,16 @@ class Simulation {
   RunStatus run(const std::function<void(const StepData&)>& on_step, const std::function<bool()>& interrupted,
                 std::string& message);
   const ContactState& state() const { return state_; }
+  // What run() needs to go on after the last step it recorded (before any: from the start), for
+  // resume(). Throws std::runtime_error for the runs checkpoints do not cover yet (wear, a coupled
+  // normal and tangential solve, a normal load that changes), saying which.
+  Checkpoint checkpoint() const;
+  // run() from a checkpoint of this scene: the steps after it, with their indices and the
+  // dissipation going on from it; the same steps, bit for bit, as the run that never stopped.
+  // Throws std::runtime_error where checkpoint() would, or for a checkpoint of another grid or
+  // history.
+  RunStatus resume(const Checkpoint& from, const std::function<void(const StepData&)>& on_step,
+                   const std::function<bool()>& interrupted, std::string& message);
 
   // One step from the current state to `target` (every channel: the torsion value, a moment or a
   // twist as the scene's history is controlled, and its side channels x, y and P), checked, solved
@@ -190,6 +201,14 @@ class Simulation {
   std::size_t steps_per_cycle_ = 0;  // the cycle segment's period, in steps
   // The targets of the cycle segment, all its own cycles: [cycle_begin_, cycle_end_).
   std::size_t cycle_begin_ = 0, cycle_end_ = 0;
+  // run()'s last recorded step: its target's index and its own (npos before any).
+  std::size_t last_target_ = static_cast<std::size_t>(-1), last_step_ = static_cast<std::size_t>(-1);
+  // run()'s walk through the targets from target `first` (the one before it reached), step index
+  // `index`.
+  RunStatus walk(std::size_t first, std::size_t index, const std::function<void(const StepData&)>& on_step,
+                 const std::function<bool()>& interrupted, std::string& message);
+  // Why run() cannot be checkpointed yet; empty where it can.
+  std::string not_checkpointable() const;
   // run()'s estimate of the steps left after target i (StepData::steps_left).
   std::size_t steps_left(std::size_t i) const;
   std::size_t planned_steps_ = 0;

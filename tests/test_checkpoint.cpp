@@ -1,0 +1,161 @@
+// Checkpoints of Simulation::run: a run stopped after step k, its checkpoint written to an HDF5
+// file and read back, and resumed by a new Simulation of the same scene, gives the steps after k of
+// the run that never stopped, bit for bit (moment control with a tangential force channel, twist
+// control into gross slip, rings, a grid large enough for the nested start). A checkpoint write cut off
+// leaves the one before readable; the runs checkpoints do not cover yet are refused, saying which.
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+#include "fixtures.hpp"
+#include "torslip/checkpoint/checkpoint.hpp"
+#include "torslip/run/simulation.hpp"
+
+using namespace torslip;
+using namespace torslip::testing;
+
+namespace {
+
+// What a recorder keeps of a step, to compare bit for bit.
+struct Row {
+  std::size_t index = 0;
+  double M = 0.0, twist = 0.0, dx = 0.0, dy = 0.0, Fx = 0.0, Fy = 0.0, dissipation = 0.0, residual = 0.0;
+  int iterations = 0;
+  Eigen::VectorXd F, s;
+  Eigen::VectorXi slip;
+  bool operator==(const Row&) const = default;
+};
+
+Row row_of(const StepData& d) {
+  const ContactState& s = *d.state;
+  return {d.index,       s.M,        s.motion.twist, s.motion.dx, s.motion.dy, s.Fx,  s.Fy,
+          d.dissipation, d.residual, d.iterations,   s.F,         s.s,         s.slip};
+}
+
+std::vector<Row> whole_run(const SceneConfig& scene) {
+  Simulation sim(scene);
+  std::vector<Row> rows;
+  std::string message;
+  EXPECT_EQ(sim.run([&](const StepData& d) { rows.push_back(row_of(d)); }, nullptr, message), RunStatus::done)
+      << message;
+  return rows;
+}
+
+// The run stopped after `k` steps, its checkpoint through `file`, resumed by a new Simulation.
+std::vector<Row> resumed_run(const SceneConfig& scene, std::size_t k, const std::string& file) {
+  std::vector<Row> rows;
+  std::string message;
+  {
+    Simulation first(scene);
+    EXPECT_EQ(first.run([&](const StepData& d) { rows.push_back(row_of(d)); },
+                        [&] { return rows.size() == k; }, message),
+              RunStatus::interrupted);
+    write_checkpoint(file, first.checkpoint());
+  }
+  const std::optional<Checkpoint> c = read_checkpoint(file);
+  EXPECT_TRUE(c.has_value());
+  if (!c) return rows;
+  EXPECT_EQ(c->step, k);
+  Simulation second(scene);
+  EXPECT_EQ(second.resume(
+                *c, [&](const StepData& d) { rows.push_back(row_of(d)); }, nullptr, message),
+            RunStatus::done)
+      << message;
+  return rows;
+}
+
+void expect_same(const std::vector<Row>& a, const std::vector<Row>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i] == b[i]) << what << ", step " << i;
+}
+
+std::string source(const std::string& name) { return std::string(TORSLIP_SOURCE_DIR) + "/" + name; }
+
+}  // namespace
+
+TEST(Checkpoint, ResumedRunIsTheRunThatNeverStopped) {
+  const auto d = temp_dir("checkpoint", "resume");
+  struct Case {
+    std::string what;
+    SceneConfig scene;
+    std::size_t k;
+  };
+  const std::string cycle =
+      "  control: moment\n  segments:\n    - ramp: {to: 0.3, steps: 4}\n    - ramp: {to: -0.3, steps: 8}\n"
+      "    - ramp: {to: 0.2, steps: 6}\n";
+  std::vector<Case> cases;
+  cases.push_back(
+      {"tangential force channel", load_scene(source("configs/torsion_tangential_preload.yaml")), 37});
+  cases.push_back(
+      {"twist control through gross slip", load_scene(source("configs/twist_controlled.yaml")), 12});
+  cases.push_back({"rings", parse_scene(spheres_text(16, cycle, "solver: {method: axisym}\n"), "r.yaml"), 7});
+  // Above cone::kNestedMin elements: each step starts from a coarser grid's solve.
+  const std::string short_cycle =
+      "  control: moment\n  segments:\n    - ramp: {to: 0.3, steps: 3}\n    - ramp: {to: -0.2, steps: 4}\n";
+  cases.push_back(
+      {"nested start", parse_scene(spheres_text(52, short_cycle, "solver: {method: cone}\n"), "n.yaml"), 4});
+  for (const Case& c : cases) {
+    const std::vector<Row> whole = whole_run(c.scene);
+    ASSERT_GT(whole.size(), c.k + 2) << c.what;
+    expect_same(resumed_run(c.scene, c.k, (d / (std::to_string(c.k) + ".h5")).string()), whole, c.what);
+  }
+}
+
+// A /checkpoint_new left half-written (the process killed during the write) is not read: the
+// checkpoint before it is; the next write replaces both.
+TEST(Checkpoint, WriteCutOffLeavesThePreviousCheckpoint) {
+  const auto d = temp_dir("checkpoint", "cut");
+  const std::string file = (d / "run.h5").string();
+  Checkpoint a;
+  a.target = a.step = 3;
+  a.dissipation = 1.5;
+  a.state = ContactState::unloaded(4);
+  a.state.M = 0.25;
+  write_checkpoint(file, a);
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t g = H5Gcreate2(f, "checkpoint_new", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);  // no datasets
+    H5Gclose(g);
+    H5Fclose(f);
+  }
+  std::optional<Checkpoint> back = read_checkpoint(file);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->step, 3u);
+  EXPECT_EQ(back->state.M, 0.25);
+  EXPECT_EQ(back->state.F, a.state.F);
+  a.step = a.target = 4;
+  write_checkpoint(file, a);
+  back = read_checkpoint(file);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->step, 4u);
+}
+
+TEST(Checkpoint, RunsNotCoveredYetAreRefused) {
+  const std::string wear =
+      "bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - {E: 210.0e9, nu: 0.3}\nfriction: 0.4\n"
+      "contact:\n  profile:\n    body1: {sphere: {R: 0.01}}\n    body2: {flat: {}}\n    P: 300.0\n"
+      "    window: {size: [1.2e-3, 1.2e-3]}\ngrid: {n: 12}\nhistory:\n  control: twist\n  segments:\n"
+      "    - cycle: {amplitude: 0.004, cycles: 1, steps_per_cycle: 8}\n"
+      "wear: {law: energy, coefficient: 2.0e-12, cycles: 10}\n";
+  const Simulation sim(parse_scene(wear, "w.yaml"));
+  try {
+    (void)sim.checkpoint();
+    ADD_FAILURE() << "a wear run's checkpoint";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoints do not cover a wear run"), std::string::npos)
+        << e.what();
+  }
+  // A checkpoint of another grid.
+  Simulation other(parse_scene(
+      spheres_text(12, "  control: moment\n  segments:\n    - ramp: {to: 0.1, steps: 2}\n"), "s.yaml"));
+  Checkpoint c;
+  c.state = ContactState::unloaded(5);
+  std::string message;
+  EXPECT_THROW(other.resume(c, nullptr, nullptr, message), std::runtime_error);
+}
