@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <functional>
+#include <vector>
 
 namespace torslip::testing {
 
@@ -49,6 +50,48 @@ inline double adapt(const std::function<double(double)>& f, double a, double b, 
 inline double integrate(const std::function<double(double)>& f, double a, double b, double tol) {
   if (a == b) return 0.0;
   return detail::adapt(f, a, b, std::abs(b - a), tol, 0);
+}
+
+using Kernel = std::function<double(double, double)>;
+
+// ∫∫ over |ξ| ≤ hx/2, |η| ≤ hy/2 of k(x − ξ, y − η), that is ∫∫ k(X, Y) over
+// [x − hx/2, x + hx/2] × [y − hy/2, y + hy/2], by nested adaptive Gauss–Kronrod. The rectangle
+// is split at the field point X = Y = 0 so that the singularity sits on a corner of each piece;
+// there the Duffy map (each piece cut into two triangles, X = A u, Y = B u v, Jacobian A B u)
+// cancels the 1/r of these degree −1 kernels.
+inline double rectangle_quadrature(const Kernel& k, double x, double y, double hx, double hy, double tol) {
+  std::vector<double> xs = {x - hx / 2}, ys = {y - hy / 2};
+  if (std::abs(x) < hx / 2) xs.push_back(0.0);
+  if (std::abs(y) < hy / 2) ys.push_back(0.0);
+  xs.push_back(x + hx / 2);
+  ys.push_back(y + hy / 2);
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+      const double X0 = xs[i], X1 = xs[i + 1], Y0 = ys[j], Y1 = ys[j + 1];
+      const bool corner = (X0 == 0.0 || X1 == 0.0) && (Y0 == 0.0 || Y1 == 0.0);
+      if (!corner) {
+        auto inner = [&](double X) {
+          return integrate([&](double Y) { return k(X, Y); }, Y0, Y1, 0.1 * tol / (X1 - X0));
+        };
+        sum += integrate(inner, X0, X1, 0.1 * tol);
+        continue;
+      }
+      const double A = X0 == 0.0 ? X1 : X0, B = Y0 == 0.0 ? Y1 : Y0;  // signed far sides
+      const double area = std::abs(A * B);
+      for (int half = 0; half < 2; ++half) {
+        auto inner = [&](double u) {
+          return integrate(
+              [&](double v) {
+                const double s = half == 0 ? u : u * v, t = half == 0 ? u * v : u;
+                return area * u * k(A * s, B * t);
+              },
+              0.0, 1.0, 0.1 * tol);
+        };
+        sum += integrate(inner, 0.0, 1.0, 0.1 * tol);
+      }
+    }
+  return sum;
 }
 
 }  // namespace torslip::testing

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fixtures.hpp"
+#include "scene_runner.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/geometry/hertz.hpp"
 #include "torslip/history/history.hpp"
@@ -52,11 +53,10 @@ inline std::unique_ptr<Prepared> load(const std::string& name) {
   return std::make_unique<Prepared>(load_scene(extreme_scene(name)));
 }
 
-struct Row {
-  double target = 0, M = 0, twist = 0, dx = 0, dy = 0, residual = 0, stick_area = 0;
-  double dissipation = 0;  // cumulative, J
-  int iterations = 0, stick_elements = 0;
-  bool converged = false;
+// A step's row (scene_runner.hpp; dissipation cumulative, J), with its stick elements and, for a
+// step that failed, why.
+struct Row : StepRow {
+  int stick_elements = 0;
   std::string why;
 };
 
@@ -70,20 +70,8 @@ struct Outcome {
 
 inline Row row_of(const StepData& d, const ContactGrid& grid) {
   Row row;
-  row.target = d.target.value;
-  row.converged = true;
-  row.residual = d.residual;
-  row.iterations = d.iterations;
-  row.M = d.state->M;
-  row.twist = d.state->motion.twist;
-  row.dx = d.state->motion.dx;
-  row.dy = d.state->motion.dy;
-  row.dissipation = d.dissipation;
-  for (int k = 0; k < grid.size(); ++k)
-    if (!d.state->slip[k]) {
-      row.stick_area += grid.area[k];
-      ++row.stick_elements;
-    }
+  static_cast<StepRow&>(row) = step_row(d, grid);
+  for (int k = 0; k < grid.size(); ++k) row.stick_elements += d.state->slip[k] ? 0 : 1;
   return row;
 }
 

@@ -35,6 +35,9 @@ inline BodyConfig body(double E, double nu) {
   return b;
 }
 
+// The steel of the fixtures' spheres: E = 207 GPa, nu = 0.3.
+inline BodyConfig steel() { return body(207.0e9, 0.3); }
+
 inline BodyConfig rigid() {
   BodyConfig b;
   b.rigid = true;

@@ -22,6 +22,23 @@ struct StepRow {
   bool converged = false;
 };
 
+// The row of one finished step: its target, the state's moment and motion, the stick area.
+inline StepRow step_row(const StepData& d, const ContactGrid& g) {
+  StepRow row;
+  row.target = d.target.value;
+  row.converged = true;
+  row.residual = d.residual;
+  row.iterations = d.iterations;
+  row.M = d.state->M;
+  row.twist = d.state->motion.twist;
+  row.dx = d.state->motion.dx;
+  row.dy = d.state->motion.dy;
+  for (int k = 0; k < g.size(); ++k)
+    if (!d.state->slip[k]) row.stick_area += g.area[k];
+  row.dissipation = d.dissipation;
+  return row;
+}
+
 struct SceneRun {
   std::unique_ptr<Simulation> sim;
   const ContactGrid* grid = nullptr;
@@ -38,23 +55,7 @@ inline std::unique_ptr<SceneRun> simulate(const SceneConfig& scene) {
   r->grid = &r->sim->grid();
   r->problem = r->sim->problem();
   const ContactGrid& g = *r->grid;
-  r->status = r->sim->run(
-      [&](const StepData& d) {
-        StepRow row;
-        row.target = d.target.value;
-        row.converged = true;
-        row.residual = d.residual;
-        row.iterations = d.iterations;
-        row.M = d.state->M;
-        row.twist = d.state->motion.twist;
-        row.dx = d.state->motion.dx;
-        row.dy = d.state->motion.dy;
-        for (int k = 0; k < g.size(); ++k)
-          if (!d.state->slip[k]) row.stick_area += g.area[k];
-        row.dissipation = d.dissipation;
-        r->rows.push_back(row);
-      },
-      nullptr, r->message);
+  r->status = r->sim->run([&](const StepData& d) { r->rows.push_back(step_row(d, g)); }, nullptr, r->message);
   if (r->status != RunStatus::done) {
     StepRow failed;
     if (r->rows.size() < r->sim->targets().size()) failed.target = r->sim->targets()[r->rows.size()].value;

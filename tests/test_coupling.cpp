@@ -36,43 +36,11 @@ TEST(Dundurs, BetaOfKnownPairs) {
   EXPECT_NEAR(dundurs_beta(steel, glass), beta, 1e-15);
 }
 
-using Kernel = std::function<double(double, double)>;
+using testing::Kernel;
 
-// ∫∫ k(X, Y) over [x − h/2, x + h/2] × [y − h/2, y + h/2], split at X = Y = 0 so that the 1/r
-// singularity sits on a corner of each piece, where the Duffy map (X = A u, Y = B u v and its
-// mirror) cancels it.
+// ∫∫ k(X, Y) over the square of side h about (x, y), the singularity at X = Y = 0 cancelled.
 double quadrature(const Kernel& k, double x, double y, double h, double tol) {
-  std::vector<double> xs = {x - h / 2}, ys = {y - h / 2};
-  if (std::abs(x) < h / 2) xs.push_back(0.0);
-  if (std::abs(y) < h / 2) ys.push_back(0.0);
-  xs.push_back(x + h / 2);
-  ys.push_back(y + h / 2);
-  double sum = 0.0;
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
-    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
-      const double X0 = xs[i], X1 = xs[i + 1], Y0 = ys[j], Y1 = ys[j + 1];
-      if (!((X0 == 0.0 || X1 == 0.0) && (Y0 == 0.0 || Y1 == 0.0))) {
-        auto inner = [&](double X) {
-          return testing::integrate([&](double Y) { return k(X, Y); }, Y0, Y1, 0.1 * tol / (X1 - X0));
-        };
-        sum += testing::integrate(inner, X0, X1, 0.1 * tol);
-        continue;
-      }
-      const double A = X0 == 0.0 ? X1 : X0, B = Y0 == 0.0 ? Y1 : Y0;
-      const double area = std::abs(A * B);
-      for (int half = 0; half < 2; ++half) {
-        auto inner = [&](double u) {
-          return testing::integrate(
-              [&](double v) {
-                const double s = half == 0 ? u : u * v, t = half == 0 ? u * v : u;
-                return area * u * k(A * s, B * t);
-              },
-              0.0, 1.0, 0.1 * tol);
-        };
-        sum += testing::integrate(inner, 0.0, 1.0, 0.1 * tol);
-      }
-    }
-  return sum;
+  return testing::rectangle_quadrature(k, x, y, h, h, tol);
 }
 
 // Field points in units of h: the centre, inside, on an edge and a corner, near and far.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fixtures.hpp"
 #include "torslip/elastic/influence.hpp"
 #include "torslip/elastic/lattice_inverse.hpp"
 #include "torslip/geometry/grid.hpp"
@@ -18,12 +19,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-BodyConfig steel() {
-  BodyConfig b;
-  b.E = 207.0e9;
-  b.nu = 0.3;
-  return b;
-}
+using testing::steel;
 
 Compliance steel_pair() { return pair_compliance(steel(), steel()); }
 

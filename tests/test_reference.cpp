@@ -258,6 +258,21 @@ TEST(Reference, IncrementalStiffnessOfStickDisc) {
   }
 }
 
+namespace {
+
+// ∫_0^c τ(r) r² dr over the stick disc with r = c(1 − u²), in which the sqrt(c − r) that τ has
+// at r = c becomes smooth.
+double stick_disc_integral(const std::function<double(double)>& tau, double c) {
+  return integrate(
+      [&](double u) {
+        const double r = c * (1.0 - u * u);
+        return tau(r) * r * r * 2.0 * c * u;
+      },
+      0.0, 1.0);
+}
+
+}  // namespace
+
 // 2π ∫_0^a τ(r) r² dr = M(c), τ continuous at r = c.
 TEST(Lubkin, TractionIntegratesToMoment) {
   const Contact k;
@@ -265,13 +280,8 @@ TEST(Lubkin, TractionIntegratesToMoment) {
   for (double c_over_a : {0.9, 0.6, 0.3, 0.05}) {
     SCOPED_TRACE(c_over_a);
     const double c = c_over_a * k.a;
-    // r = c(1 − u²) in the stick disc: τ − τ(c) ~ sqrt(c − r) becomes smooth in u.
-    const double stick = integrate(
-        [&](double u) {
-          const double r = c * (1.0 - u * u);
-          return ref::lubkin_traction(r, c, k.f, k.P, k.a) * r * r * 2.0 * c * u;
-        },
-        0.0, 1.0);
+    const double stick =
+        stick_disc_integral([&](double r) { return ref::lubkin_traction(r, c, k.f, k.P, k.a); }, c);
     // r = a sin θ in the slip annulus: sqrt(a² − r²) becomes smooth.
     const double slip = integrate(
         [&](double th) {
@@ -304,13 +314,8 @@ TEST(Uniform, TractionIntegratesToMoment) {
   for (double c_over_a : {0.9, 0.6, 0.3, 0.05}) {
     SCOPED_TRACE(c_over_a);
     const double c = c_over_a * k.a;
-    // r = c(1 − u²) in the stick disc: the arctan's sqrt(c − r) cusp becomes smooth in u.
-    const double stick = integrate(
-        [&](double u) {
-          const double r = c * (1.0 - u * u);
-          return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r * 2.0 * c * u;
-        },
-        0.0, 1.0);
+    const double stick =
+        stick_disc_integral([&](double r) { return ref::uniform_traction(r, c, k.f, k.P, k.a); }, c);
     const double slip =
         integrate([&](double r) { return ref::uniform_traction(r, c, k.f, k.P, k.a) * r * r; }, c, k.a);
     EXPECT_TRUE(rel_near(2.0 * pi * (stick + slip), ref::uniform_moment(c, k.f, k.P, k.a), 1e-10));

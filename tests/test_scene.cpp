@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "adaptive_quadrature.hpp"
+#include "fixtures.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/geometry/hertz.hpp"
 
@@ -18,12 +19,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-BodyConfig steel() {
-  BodyConfig b;
-  b.E = 207.0e9;
-  b.nu = 0.3;
-  return b;
-}
+using testing::steel;
 
 RegionConfig circle(double cx, double cy, double r, PressureConfig::Kind kind, double value) {
   RegionConfig g;
