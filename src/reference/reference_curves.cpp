@@ -61,8 +61,8 @@ std::optional<SceneReference> usable_reference(const SceneConfig& scene) {
   return ref;
 }
 
-ReferenceCurves reference_curves(const SceneReference& ref, Control control, const std::vector<double>& values,
-                                 bool traction) {
+ReferenceCurves reference_curves(const SceneReference& ref, Control control,
+                                 const std::vector<double>& values, bool traction) {
   ReferenceCurves out;
   out.steps = reference_path(ref, control, values);
   out.curve = reference_path(ref, control, refined(values));

@@ -63,7 +63,8 @@ void check_annulus(const SceneConfig& scene, const ContactGrid& grid, double c, 
   std::ostringstream m;
   m << std::setprecision(3) << what << ": its slip annulus a - c = " << width << " m (a = " << a << " m) is "
     << across << (rings ? " rings" : " elements") << " wide, under " << min_slip_elements
-    << ", and the twist and the energy of its loops come out too small; ";
+    << ": the stick-slip boundary is not resolved, and the compliance and the loops' energy are off by up to "
+       "several percent; ";
   if (rings) {
     const int n = static_cast<int>(std::ceil(grid.size() * min_slip_elements / across));
     m << "solver.rings >= " << n << " resolves it";

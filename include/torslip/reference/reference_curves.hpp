@@ -28,7 +28,7 @@ struct ReferenceCurves {
 };
 
 // The curves of `ref` along the control's `values` (moments or twists) from the unloaded state.
-ReferenceCurves reference_curves(const SceneReference& ref, Control control, const std::vector<double>& values,
-                                 bool traction);
+ReferenceCurves reference_curves(const SceneReference& ref, Control control,
+                                 const std::vector<double>& values, bool traction);
 
 }  // namespace torslip

@@ -23,7 +23,7 @@ std::vector<std::string> scene_warnings(const SceneConfig& scene, const ContactG
                                         const std::vector<Target>& targets);
 
 // Fewer elements than this across the slip annulus of the history's largest load leave the twist
-// (or displacement) and the loops' energy a few percent low.
+// (or displacement) and the loops' energy off by up to several percent.
 inline constexpr double min_slip_elements = 2.0;
 // Warnings at `grid` (or `solver.rings`) where the slip annulus a - c of the history's largest load
 // is under min_slip_elements elements (rings) wide, with the grid.h (grid.n, solver.rings) that
