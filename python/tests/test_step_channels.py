@@ -1,6 +1,7 @@
 """Simulation.step with every channel: a number is the torsion channel, a map names channels, the
 channels a step does not name hold their values, and what the scene cannot solve is refused."""
 
+import numpy as np
 import pytest
 import torslip
 from conftest import ROOT, small_sphere_scene
@@ -67,3 +68,22 @@ def test_a_wear_scene_driven_by_hand_jumps_after_each_stepped_cycle():
     assert [r.jump for r in reports] == [0] * 11 + [1] and sim.cycles == reports[-1].cycle == 1
     reports = [sim.step(t) for t in period]
     assert reports[-1].jump >= 1 and sim.cycles == 1 + reports[-1].jump == reports[-1].cycle
+
+
+def test_reset_returns_a_wear_scene_to_its_set_up():
+    # After reset() the same steps give the same series, bit for bit: the normal problem is the
+    # set-up's again (not re-solved from the worn state within its tolerance) and the default depth
+    # step is a fraction of the unworn approach (it was taken from the worn one: the first step's
+    # moment moved by 9e-11 relative, the jumps after it more).
+    d = torslip._scene.scene_dict(ROOT / "configs/wear_torsion_partial_slip.yaml")
+    d["grid"], d["wear"]["cycles"] = {"n": 16}, 300
+    d.pop("output")
+    sim = torslip.Simulation(d)
+
+    def series():
+        rows = [sim.step(t).series for t in sim.history()]
+        return np.array([[v for k, v in row.items() if k != "wall_time"] for row in rows], float)
+
+    first = series()
+    sim.reset()
+    assert np.array_equal(series(), first, equal_nan=True) and len(first) > sim.stepped_cycle

@@ -130,8 +130,10 @@ void Simulation::set_up_grid(const Compliance& compliance) {
   }
   operator_name_ = A_->dense() ? "dense" : "fft";
   problem_ = std::make_unique<ContactProblem>(grid_, *A_);
-  if (scene_.contact.profile && scene_.history.varying_load)
+  if (scene_.contact.profile && scene_.history.varying_load) {
     normal_ = std::make_unique<ProfileNormal>(*profile_, *scene_.contact.profile, grid_);
+    set_up_normal_ = std::make_unique<NormalSolution>(profile_->normal);
+  }
   if (scene_.history.varying_load) set_normal_load(first_load(scene_));
   if (scene_.wear) set_up_wear();
   max_moment_ = problem_->max_moment;
@@ -180,8 +182,17 @@ void Simulation::restart() {
   state_ = start_state();
   dissipation_ = 0.0;
   cycles_done_ = cycles_stepped_ = 0;
-  if (wear_) set_up_wear();
+  // The normal problem as the constructor left it: solved afresh on the unworn gap (a solve warm-
+  // started from the worn state lands elsewhere within its tolerance), then the wear model, whose
+  // default depth step is a fraction of that first solve's approach (not of the worn one).
+  const bool wears = wear_ != nullptr;
+  wear_.reset();
+  if (normal_) {
+    profile_->normal = *set_up_normal_;
+    normal_ = std::make_unique<ProfileNormal>(*profile_, *scene_.contact.profile, grid_);
+  }
   if (scene_.history.varying_load) set_normal_load(first_load(scene_));
+  if (wears) set_up_wear();
 }
 
 SceneConfig Simulation::largest_contact() const {

@@ -17,6 +17,7 @@ struct Rings;
 struct RingProblem;
 struct ProfileContact;
 class ProfileNormal;
+struct NormalSolution;
 class WearModel;
 struct StepSums;    // a step's solve, summed over its substeps (src/run/simulation_steps.cpp)
 struct Checkpoint;  // torslip/checkpoint/checkpoint.hpp
@@ -190,8 +191,10 @@ class Simulation {
   StepTarget driven_reached_;
   double dissipation_ = 0.0;
   std::size_t driven_steps_ = 0, driven_cycle_step_ = 0;
-  // A profile contact whose pressure changes (load or wear): its normal problem, solved again.
+  // A profile contact whose pressure changes (load or wear): its normal problem, solved again,
+  // and the set-up's solution, which restart() gives it back.
   std::unique_ptr<ProfileNormal> normal_;
+  std::unique_ptr<NormalSolution> set_up_normal_;
   std::unique_ptr<WearModel> wear_;
   // Wear's cycle segment (index into the history's segments), its cycles in all and reached, the
   // dissipation at the stepped cycle's start, and whether wear was applied within that cycle.
