@@ -44,6 +44,25 @@ inline std::vector<hsize_t> dims(hid_t file, const std::string& path) {
   return d;
 }
 
+// The first dimension of the dataset `name` (a series' steps) in the file at `path`: -1 where the
+// file does not open, -2 where it holds no such dataset.
+inline long first_dimension(const std::string& path, const std::string& name) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return -1;
+  long n = -2;
+  if (H5Lexists(f, name.c_str(), H5P_DEFAULT) > 0) {
+    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+    const hid_t s = H5Dget_space(d);
+    hsize_t dims[3] = {0, 0, 0};
+    H5Sget_simple_extent_dims(s, dims, nullptr);
+    n = static_cast<long>(dims[0]);
+    H5Sclose(s);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  return n;
+}
+
 // True when the dataset's file type is exactly `type`.
 inline bool has_type(hid_t file, const std::string& path, hid_t type) {
   const hid_t ds = H5Dopen2(file, path.c_str(), H5P_DEFAULT);

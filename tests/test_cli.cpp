@@ -11,6 +11,7 @@
 
 #include "cli_runner.hpp"
 #include "fixtures.hpp"
+#include "hdf5_reading.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,20 +35,7 @@ const std::string kSpheres = [] {
 }();
 
 long series_length(const std::string& file, const std::string& name) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return -1;
-  long n = -1;
-  if (H5Lexists(f, name.c_str(), H5P_DEFAULT) > 0) {
-    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-    const hid_t s = H5Dget_space(d);
-    hsize_t dims[3] = {0, 0, 0};
-    H5Sget_simple_extent_dims(s, dims, nullptr);
-    n = static_cast<long>(dims[0]);
-    H5Sclose(s);
-    H5Dclose(d);
-  }
-  H5Fclose(f);
-  return n;
+  return torslip::testing::first_dimension(file, name);
 }
 
 bool has_attribute(const std::string& file, const std::string& name) {
@@ -97,8 +85,8 @@ TEST(Cli, FieldsOnlyWhereAsked) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(r.output.empty()) << r.output;
   EXPECT_EQ(series_length((d / "s.h5").string(), "/series/M"), 2);
-  EXPECT_EQ(series_length((d / "s.h5").string(), "/fields/traction"), -1);
-  EXPECT_EQ(series_length((d / "s.h5").string(), "/fields/state"), -1);
+  EXPECT_EQ(series_length((d / "s.h5").string(), "/fields/traction"), -2);  // no such dataset
+  EXPECT_EQ(series_length((d / "s.h5").string(), "/fields/state"), -2);
 }
 
 TEST(Cli, BadScenesExitOneNamingFileLineColumnAndKey) {

@@ -20,6 +20,7 @@
 
 #include "cli_runner.hpp"
 #include "fixtures.hpp"
+#include "hdf5_reading.hpp"
 
 namespace fs = std::filesystem;
 
@@ -103,21 +104,8 @@ int run_and_signal(const fs::path& d, int sig, int rows, int& rows_at_signal, st
   return status;
 }
 
-long series_length(const std::string& file, const char* name) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return -1;
-  long n = -2;
-  const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
-  if (ds >= 0) {
-    const hid_t sp = H5Dget_space(ds);
-    hsize_t dims[3] = {0, 0, 0};
-    H5Sget_simple_extent_dims(sp, dims, nullptr);
-    n = static_cast<long>(dims[0]);
-    H5Sclose(sp);
-    H5Dclose(ds);
-  }
-  H5Fclose(f);
-  return n;
+long series_length(const std::string& file, const std::string& name) {
+  return torslip::testing::first_dimension(file, name);
 }
 
 void stop_cleanly(int sig, const char* name) {
