@@ -300,3 +300,19 @@ TEST(SceneChecks, GridAdviceOfTheDocs) {
   EXPECT_EQ(slip_warning(Simulation(rings_scene(0.0105 * max_moment))), "");
   EXPECT_NE(slip_warning(Simulation(rings_scene(0.0085 * max_moment))), "");
 }
+
+// The program says it on stderr and in the file's `warnings` attribute: configs/small_amplitude.yaml
+// (0.067 M_max on 16 across) names grid.n >= 198.
+TEST(SceneChecks, SlipZoneWarningInTheLogAndTheFile) {
+  const fs::path d = temp_dir("scene_checks", "small_amplitude");
+  const CommandResult r = capture(std::string(TORSLIP_BINARY) + " run " + TORSLIP_SOURCE_DIR +
+                                  "/configs/small_amplitude.yaml -o " + (d / "r.h5").string() + " --csv " +
+                                  (d / "r.csv").string() + " --quiet 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "torslip: warning: ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "(grid.n >= 198) resolves it")) << r.output;
+  File f((d / "r.h5").string());
+  const std::string attr = string_attribute(f.id, "/", "warnings");
+  EXPECT_TRUE(contains(attr, "small_amplitude.yaml:8:7: key 'grid': Lubkin's")) << attr;
+  EXPECT_TRUE(contains(attr, "(grid.n >= 198) resolves it")) << attr;
+}
