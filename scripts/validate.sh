@@ -63,7 +63,7 @@ if [ -f docs/STABILITY.md ]; then
 fi
 # Dissimilar bodies: numbers from `scripts/coupling_table.py` (about a minute), kept apart.
 { echo; cat "$out/coupling.md"; } >> "$out/extra.md"
-# Spence's stick zone against its closed form: numbers from `scripts/spence_table.py` (3 minutes), kept apart.
+# Stick zones of dissimilar bodies (goodman against Goodman's closed form, full against CONTACT's Spence deck): numbers from `scripts/spence_table.py` (18.5 minutes on the shared 2-core machine), kept apart.
 { echo; cat "$out/spence.md"; } >> "$out/extra.md"
 /usr/bin/python3 scripts/validation_report.py "$out" docs/VALIDATION.md
 echo "wrote docs/VALIDATION.md"

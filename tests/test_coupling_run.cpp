@@ -416,6 +416,14 @@ TEST(Coupling, RunFileRecordsTheCoupledPressure) {
       "largest\n",
       frictionless_gap / top);
   EXPECT_GT(frictionless_gap, 1e-3 * top);
+  // The log's final stick fraction is the series' last one, over the loaded elements (it counted the
+  // widened grid's unloaded ring as stick).
+  const std::size_t at = r.output.find("stick fraction ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double logged = std::stod(r.output.substr(at + 15));
+  const double series = read_f64(f.id, "/series/stick_fraction").back();
+  std::printf("[coupling] full: final stick fraction %.6g in the log, %.6g in the series\n", logged, series);
+  EXPECT_NEAR(logged, series, 1e-5) << r.output;
   std::filesystem::remove_all(d);
 }
 

@@ -291,11 +291,13 @@ void print_reference(std::ostream& log, const SceneReference& ref, const Simulat
 void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation& sim, double dissipation) {
   const ContactGrid& grid = sim.grid();
   const ContactState& state = sim.state();
+  // Over the contact at the last load, as the series' stick_fraction (elements outside it are neither).
+  const Eigen::VectorXd& area = sim.contact_area() ? *sim.contact_area() : grid.area;
   double stick_area = 0.0;
   for (int k = 0; k < grid.size(); ++k)
-    if (!state.slip[k]) stick_area += grid.area[k];
+    if (!state.slip[k]) stick_area += area[k];
   log << std::setprecision(6) << "  final: M = " << state.M << " N*m, twist = " << state.motion.twist
-      << " rad, stick fraction " << stick_area / grid.area.sum() << ", dissipation " << dissipation << " J\n";
+      << " rad, stick fraction " << stick_area / area.sum() << ", dissipation " << dissipation << " J\n";
   if (scene.history.tangential)
     log << "         Fx = " << state.Fx << " N, Fy = " << state.Fy << " N, dx = " << state.motion.dx
         << " m, dy = " << state.motion.dy << " m\n";

@@ -131,6 +131,13 @@ class Simulation {
   // Whether the elements' normal forces change from step to step: with the history's load, and
   // under full coupling with the tractions too (the run file then records the pressure per step).
   bool pressure_changes() const { return scene_.history.varying_load || coupling_ == Coupling::full; }
+  // Each element's area inside the contact at the last step's load (m²) where the contact changes
+  // during the history (the load, or a coupling's loaded elements); nullptr: the grid's areas.
+  const Eigen::VectorXd* contact_area() const {
+    return (scene_.history.varying_load || coupling_ != Coupling::none) && load_area_.size() == grid_.size()
+               ? &load_area_
+               : nullptr;
+  }
 
   // Runs every step from the unloaded state, calling on_step after each; stops early on gross
   // slip (moment control), on a failed step or when interrupted() says so. Returns how it ended
