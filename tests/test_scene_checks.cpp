@@ -316,3 +316,25 @@ TEST(SceneChecks, SlipZoneWarningInTheLogAndTheFile) {
   EXPECT_TRUE(contains(attr, "small_amplitude.yaml:8:7: key 'grid': Lubkin's")) << attr;
   EXPECT_TRUE(contains(attr, "(grid.n >= 198) resolves it")) << attr;
 }
+
+// Under displacement control the same annulus comes from Cattaneo's displacement: dx at 0.3 f P
+// (3 f P S/(16 a) (1 - 0.7^(2/3)), 0.212 of the sliding displacement) leaves 0.112 a, warned about
+// on 12 across with grid.n >= 36.
+TEST(SceneChecks, NarrowCattaneoAnnulusUnderDisplacementControl) {
+  const SceneReference ref = *contact_reference(spheres_on_cone(12));
+  const BodyConfig steel = fixture_scene("spheres.yaml").body1;
+  const double S =
+      reference::tangential_compliance(steel.shear_modulus(), steel.nu, steel.shear_modulus(), steel.nu);
+  const double dx = reference::cattaneo_displacement(0.3 * ref.f * ref.P, ref.f, ref.P, ref.a, S);
+  const auto dx_scene = [&](int n) {
+    std::ostringstream h;
+    h.precision(17);
+    h << "  control: {x: displacement}\n  segments:\n    - ramp: {to: {dx: " << dx << "}, steps: 2}\n";
+    return parse_scene(spheres_text(n, h.str(), "solver: {method: cone}\n"), "dx.yaml");
+  };
+  const std::string w = warning_at(Simulation(dx_scene(12)).warnings(), "grid");
+  EXPECT_TRUE(contains(w, "Cattaneo's stick radius at the history's largest tangential displacement")) << w;
+  EXPECT_TRUE(contains(w, " = 0.212 of the sliding displacement")) << w;  // 1 - 0.7^(2/3)
+  EXPECT_EQ(number_after(w, "(grid.n >= "), 36) << w;
+  EXPECT_EQ(slip_warning(Simulation(dx_scene(36))), "");
+}

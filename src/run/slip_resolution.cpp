@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -112,22 +113,40 @@ void check_torsion(const SceneConfig& scene, const ContactGrid& grid, const std:
   check_annulus(scene, grid, c, a, what.str(), out);
 }
 
-// The tangential force: Cattaneo's stick radius c = a (1 - Q/(f P))^(1/3) at the largest |(Fx, Fy)|
-// (force-controlled channels of a contact whose pressure vanishes at the rim).
+// The tangential load: Cattaneo's stick radius c = a (1 - Q/(f P))^(1/3) at the largest |(Fx, Fy)|
+// or, under displacement control, c = a sqrt(1 - δ/δ_slide) at the largest |(dx, dy)|, δ_slide =
+// 3 f P S/(16 a) the displacement at which the contact slides (a contact whose pressure vanishes at
+// the rim; x and y, where both are loaded, under the same control).
 void check_tangential(const SceneConfig& scene, const ContactGrid& grid, const std::vector<Target>& targets,
                       const Circle& circle, std::vector<std::string>& out) {
-  if (!circle.hertz || scene.history.x != Drive::force || scene.history.y != Drive::force) return;
-  double Q = 0.0;
-  for (const Target& t : targets) Q = std::max(Q, std::hypot(t.side[side_x], t.side[side_y]));
-  if (!(Q > 0.0) || !(Q < circle.f * circle.P)) return;
-  const double c = reference::cattaneo_stick_radius(Q, circle.f, circle.P, circle.a);
+  bool used_x = false, used_y = false;  // a channel held at 0 is under either control
+  double load = 0.0;
+  for (const Target& t : targets) {
+    used_x = used_x || t.side[side_x] != 0.0, used_y = used_y || t.side[side_y] != 0.0;
+    load = std::max(load, std::hypot(t.side[side_x], t.side[side_y]));
+  }
+  if (!circle.hertz || (used_x && used_y && scene.history.x != scene.history.y)) return;
+  const bool force = (used_x ? scene.history.x : scene.history.y) == Drive::force;
+  const double fP = circle.f * circle.P, a = circle.a;
+  const auto G = [](const BodyConfig& b) {
+    return b.rigid ? std::numeric_limits<double>::infinity() : b.shear_modulus();
+  };
+  const double S =
+      reference::tangential_compliance(G(scene.body1), scene.body1.nu, G(scene.body2), scene.body2.nu);
+  const double limit = force ? fP : reference::cattaneo_displacement(fP, circle.f, circle.P, a, S);
+  if (!(load > 0.0) || !(load < limit)) return;
+  const double c = force ? reference::cattaneo_stick_radius(load, circle.f, circle.P, a)
+                         : a * std::sqrt(1.0 - load / limit);
   std::ostringstream what;
   what << std::setprecision(3)
        << (circle.exact ? "Cattaneo's stick radius"
-                        : "a coarse estimate (Cattaneo's stick radius on a circle of the contact's area)")
-       << " at the history's largest tangential force, " << Q << " N = " << Q / (circle.f * circle.P)
-       << " f P";
-  check_annulus(scene, grid, c, circle.a, what.str(), out);
+                        : "a coarse estimate (Cattaneo's stick radius on a circle of the contact's area)");
+  if (force)
+    what << " at the history's largest tangential force, " << load << " N = " << load / fP << " f P";
+  else
+    what << " at the history's largest tangential displacement, " << load << " m = " << load / limit
+         << " of the sliding displacement 3 f P S/(16 a)";
+  check_annulus(scene, grid, c, a, what.str(), out);
 }
 
 // Does the history change the normal load? (The estimates hold at one load.)

@@ -31,9 +31,9 @@ inline constexpr double min_slip_elements = 2.0;
 // pressure, the uniform pressure's; under moment or twist control), else under moment control a
 // coarse estimate (a circle of the contact's area, Hertz pressure for a profile contact or a
 // region of Hertz pressure, uniform pressure for another single region, at the same M/M_max); the
-// tangential force's from Cattaneo's c = a (1 - Q/(f P))^(1/3) where the pressure is Hertz's (or
-// the contact a profile) and x, y are force-controlled. Nothing where the history changes the
-// normal load or the contact is several regions.
+// tangential load's from Cattaneo's c = a (1 - Q/(f P))^(1/3) (or, under displacement control,
+// c = a sqrt(1 - δ/δ_slide)) where the pressure is Hertz's (or the contact a profile). Nothing
+// where the history changes the normal load or the contact is several regions.
 std::vector<std::string> slip_zone_warnings(const SceneConfig& scene, const ContactGrid& grid,
                                             const std::vector<Target>& targets, double max_moment);
 
