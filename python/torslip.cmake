@@ -44,6 +44,8 @@ if(TORSLIP_TESTS AND NOT TORSLIP_SANITIZE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}
   add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                ${CMAKE_CURRENT_SOURCE_DIR}/python/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(python PROPERTIES LABELS unit TIMEOUT 600
+  # About 4.5 min at a load average of 16 on 2 cores (every scene through three entry points and
+  # the sweeps' clusters): the timeout leaves room for a busier machine.
+  set_tests_properties(python PROPERTIES LABELS unit TIMEOUT 1200
                        ENVIRONMENT "PYTHONPATH=${TORSLIP_PYTHON_DIR};TORSLIP_BINARY=$<TARGET_FILE:torslip>")
 endif()

@@ -6,7 +6,7 @@
 namespace torslip::python {
 
 void bind_errors(pybind11::module_& m);      // errors.cpp: InputError, SolverError translated
-void bind_scene(pybind11::module_& m);       // scene.cpp: Scene, load_scene, parse_scene, targets
+void bind_scene(pybind11::module_& m);       // scene.cpp: Scene, load_scene, parse_scene
 void bind_run(pybind11::module_& m);         // run.cpp: run_scene into files, read_run_file
 void bind_simulation(pybind11::module_& m);  // simulation.cpp: Simulation, step by step
 

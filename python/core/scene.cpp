@@ -1,12 +1,10 @@
 // The scene: read and checked by the library's own reader, from a file or from YAML text (a dict
 // reaches it as YAML text, dumped in Python), so that every message is the program's.
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <vector>
 
 #include "bindings.hpp"
-#include "torslip/history/history.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/input/solver_choice.hpp"
 
@@ -15,20 +13,6 @@ namespace py = pybind11;
 namespace torslip::python {
 
 namespace {
-
-// The expanded history: one target value per step and the top-level segment it belongs to.
-py::tuple history_targets(const SceneConfig& scene) {
-  const std::vector<Target> targets = expand_history(scene.history);
-  py::array_t<double> values(static_cast<py::ssize_t>(targets.size()));
-  py::array_t<int> segments(static_cast<py::ssize_t>(targets.size()));
-  auto v = values.mutable_unchecked<1>();
-  auto s = segments.mutable_unchecked<1>();
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    v(static_cast<py::ssize_t>(i)) = targets[i].value;
-    s(static_cast<py::ssize_t>(i)) = targets[i].segment;
-  }
-  return py::make_tuple(values, segments);
-}
 
 std::vector<std::string> fields_of(const SceneConfig& s) {
   std::vector<std::string> fields;
@@ -58,7 +42,6 @@ void bind_scene(py::module_& m) {
   m.def("load_scene", &load_scene, py::arg("path"), py::call_guard<py::gil_scoped_release>());
   m.def("parse_scene", &parse_scene, py::arg("text"), py::arg("name"), py::arg("base_dir") = ".",
         py::call_guard<py::gil_scoped_release>());
-  m.def("targets", &history_targets, py::arg("scene"), "(values, segments) of the expanded history");
 }
 
 }  // namespace torslip::python
