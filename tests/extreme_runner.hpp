@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fixtures.hpp"
+#include "invariants.hpp"
 #include "scene_runner.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/geometry/hertz.hpp"
@@ -65,6 +66,7 @@ struct Outcome {
   ContactState state;
   double max_residual = 0.0;
   int max_iterations = 0;
+  RunSeries series;  // the run's series, checked against the invariants (tests/invariants.hpp)
   bool all_converged() const { return !rows.empty() && rows.back().converged; }
 };
 
@@ -85,9 +87,13 @@ inline Outcome run(Prepared& s, const std::function<void(const StepData&)>& each
         r.rows.push_back(row_of(d, s.grid));
         r.max_residual = std::max(r.max_residual, d.residual);
         r.max_iterations = std::max(r.max_iterations, d.iterations);
+        add_step(r.series, d, s.sim);
         if (each) each(d);
       },
       nullptr, message);
+  r.series.status = status, r.series.message = message;
+  expect_invariants(s.scene.path.empty() ? "extreme run()" : s.scene.path, s.scene, r.series,
+                    s.sim.targets().size());
   r.state = s.sim.state();
   if (status != RunStatus::done) {
     Row failed;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fixtures.hpp"
+#include "invariants.hpp"
 #include "torslip/geometry/grid.hpp"
 #include "torslip/geometry/hertz.hpp"
 #include "torslip/input/scene.hpp"
@@ -47,6 +48,7 @@ struct SceneRun {
   ContactState state;         // after the last finished step
   RunStatus status = RunStatus::done;  // how Simulation::run ended
   std::string message;
+  RunSeries series;  // the run's series, checked against the invariants (tests/invariants.hpp)
 };
 
 inline std::unique_ptr<SceneRun> simulate(const SceneConfig& scene) {
@@ -55,7 +57,15 @@ inline std::unique_ptr<SceneRun> simulate(const SceneConfig& scene) {
   r->grid = &r->sim->grid();
   r->problem = r->sim->problem();
   const ContactGrid& g = *r->grid;
-  r->status = r->sim->run([&](const StepData& d) { r->rows.push_back(step_row(d, g)); }, nullptr, r->message);
+  r->status = r->sim->run(
+      [&](const StepData& d) {
+        r->rows.push_back(step_row(d, g));
+        add_step(r->series, d, *r->sim);
+      },
+      nullptr, r->message);
+  r->series.status = r->status, r->series.message = r->message;
+  expect_invariants(scene.path.empty() ? "simulate()" : scene.path, r->sim->scene(), r->series,
+                    r->sim->targets().size());
   if (r->status != RunStatus::done) {
     StepRow failed;
     if (r->rows.size() < r->sim->targets().size()) failed.target = r->sim->targets()[r->rows.size()].value;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "invariants.hpp"
 #include "torslip/input/scene.hpp"
 #include "torslip/normal/profile_contact.hpp"
 #include "torslip/run/simulation.hpp"
@@ -27,6 +28,7 @@ struct WearRun {
   std::vector<WearRow> rows;
   RunStatus status = RunStatus::done;
   std::string message;
+  RunSeries series;  // the run's series, checked against the invariants (tests/invariants.hpp)
   // The rows that end a stepped cycle.
   std::vector<const WearRow*> cycle_ends() const {
     std::vector<const WearRow*> ends;
@@ -60,8 +62,12 @@ inline std::unique_ptr<WearRun> run_wear(const SceneConfig& scene) {
         if (d.jump > 0 && d.wear) row.depth = d.wear->depth();
         if (d.jump > 0 && d.normal_force) row.force = *d.normal_force;
         run->rows.push_back(std::move(row));
+        add_step(run->series, d, *run->sim);
       },
       nullptr, run->message);
+  run->series.status = run->status, run->series.message = run->message;
+  expect_invariants(scene.path.empty() ? "run_wear()" : scene.path, run->sim->scene(), run->series,
+                    run->sim->targets().size());
   return run;
 }
 
