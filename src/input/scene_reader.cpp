@@ -22,6 +22,7 @@
 #include "polygon_checks.hpp"
 #include "profile_reader.hpp"
 #include "solver_reader.hpp"
+#include "stress_reader.hpp"
 #include "torslip/input/solver_choice.hpp"
 #include "wear_reader.hpp"
 #include "yaml_reader.hpp"
@@ -378,8 +379,9 @@ void read_output(const Reader& r, const Node& n, OutputConfig& output) {
 
 SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   if (root.IsNull()) throw InputError(Mark{r.file(), 1, 1}, "", "the scene file is empty");
-  const Map m(r, root, "",
-              {"title", "bodies", "friction", "contact", "grid", "history", "solver", "output", "wear"});
+  const Map m(
+      r, root, "",
+      {"title", "bodies", "friction", "contact", "grid", "history", "solver", "output", "wear", "stress"});
   // Required sections first, so that a missing one is reported before any detail.
   for (const char* key : {"bodies", "contact", "grid", "history"}) m.require(key);
 
@@ -399,6 +401,7 @@ SceneConfig read_scene(const Reader& r, const Node& root, SceneConfig scene) {
   if (m.has("solver")) read_solver(r, *m.get("solver"), scene.solver);
   if (m.has("output")) read_output(r, *m.get("output"), scene.output);
   if (m.has("wear")) read_wear(r, *m.get("wear"), scene);
+  if (m.has("stress")) read_stress(r, *m.get("stress"), scene);
   if (scene.output.wear_depth && !scene.wear)
     throw InputError(scene.output.fields_mark, "output.fields",
                      "wear_depth is the worn depth of a `wear` run, and the scene has no `wear` section "

@@ -44,6 +44,10 @@ Method resolved_method(const SceneConfig& scene) {
                        "axisym solves one circle with an axisymmetric pressure in rings (contact.hertz, or a "
                        "single circle region with uniform or Hertz pressure), but " +
                            contact + "; use method: cone (or auto) for this contact");
+    if (scene.stress)
+      throw InputError(s.method_mark, "solver.method",
+                       "axisym solves in rings, which carry no lattice of squares for the stress field "
+                       "(stress); use method: cone (or auto)");
     if (s.operator_kind != OperatorKind::automatic)
       throw InputError(s.operator_mark, "solver.operator",
                        "method axisym has no influence operator to choose (the rings have their own "
@@ -56,6 +60,7 @@ Method resolved_method(const SceneConfig& scene) {
     why_not = !contact.empty() ? contact
               : tangential     ? std::string("its history drives the x or y channel")
               : fields         ? std::string("it asks for fields in output.fields")
+              : scene.stress   ? std::string("it asks for the stress field (stress)")
               : s.operator_kind != OperatorKind::automatic ? std::string("it sets solver.operator")
                                                            : std::string();
     m = why_not.empty() ? Method::axisym : Method::cone;

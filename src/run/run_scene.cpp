@@ -19,9 +19,11 @@
 #include "torslip/analysis/run_cycles.hpp"
 #include "torslip/normal/profile_contact.hpp"
 #include "torslip/output/recorders.hpp"
+#include "torslip/output/stress_group.hpp"
 #include "torslip/reference/scene_reference.hpp"
 #include "torslip/run/series.hpp"
 #include "torslip/solvers/axisym.hpp"
+#include "torslip/stress/subsurface.hpp"
 #include "torslip/wear/wear.hpp"
 
 namespace torslip {
@@ -172,7 +174,8 @@ void print_header(std::ostream& log, const SceneConfig& scene, const Simulation&
 // both files and tells the report.
 class StepRecorder {
  public:
-  StepRecorder(const Simulation& sim, Hdf5Recorder& hdf5, CsvRecorder& csv, RunReport& report)
+  StepRecorder(const Simulation& sim, Hdf5Recorder& hdf5, CsvRecorder& csv, RunReport& report,
+               SubsurfaceStress* stress)
       : scene_(sim.scene()),
         grid_(sim.grid()),
         hdf5_(hdf5),
@@ -184,12 +187,18 @@ class StepRecorder {
         traction_area_(sim.method() == Method::axisym
                            ? grid_.area
                            : Eigen::VectorXd::Constant(grid_.size(), grid_.h * grid_.h)),
-        loops_(sim) {}
+        loops_(sim),
+        stress_(stress) {}
 
   void operator()(const StepData& d) {
     const ContactState& state = *d.state;
     const bool gross_slip = every_element_slips(state);
-    const std::vector<double> row = series_row_(d);
+    std::vector<double> row = series_row_(d);
+    if (stress_ && stress_->wants(d.index)) {
+      const Eigen::VectorXd& P = d.normal_force ? *d.normal_force : state.P.size() ? state.P : grid_.P;
+      const auto [vm, depth] = stress_->record(d.index, state.F, P);
+      row[row.size() - 2] = vm, row[row.size() - 1] = depth;
+    }
     dissipation_ = d.dissipation;
     loops_.add(d, row);
     const Eigen::VectorXd* tr = nullptr;
@@ -241,6 +250,7 @@ class StepRecorder {
   double dissipation_ = 0.0;
   std::size_t steps_ = 0;
   LoopRecorder loops_;
+  SubsurfaceStress* stress_;  // null without a `stress` map
 };
 
 // How the run ended, into the HDF5 file's attributes; then both files are closed.
@@ -316,6 +326,11 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
+  // Refused (rigid body, rings, too large) before any file is made.
+  std::unique_ptr<SubsurfaceStress> stress =
+      scene.stress ? std::make_unique<SubsurfaceStress>(scene, grid, sim.method() == Method::axisym,
+                                                        sim.planned_steps())
+                   : nullptr;
   const std::vector<Column> columns = series_columns(sim);
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
@@ -347,7 +362,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   if (!opt.quiet) print_header(log, scene, sim, left_out);
 
   RunReport report(scene, opt, log, sim.planned_steps());
-  StepRecorder record(sim, *hdf5, *csv_rec, report);
+  StepRecorder record(sim, *hdf5, *csv_rec, report, stress.get());
   std::string message;
   RunStatus status = RunStatus::done;
   try {
@@ -380,6 +395,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
   if (!scene.history.tangential && !scene.history.varying_load)
     write_reference_group(h5, scene, sim.targets());
   write_cycles_group(h5, cycle_table(record.loops()));
+  if (stress) write_stress_group(h5, stress->result());
   if (status != RunStatus::done) {
     err << "torslip: " << message << "\n";
     return status;

@@ -64,6 +64,9 @@ std::vector<Column> series_columns(const Simulation& sim) {
                                    {"jump", true, "1"},
                                    {"wear_volume", false, "m^3"},
                                    {"wear_depth_max", false, "m"}});
+  // The stress field's largest von Mises stress (NaN at steps it is not computed for) and its depth.
+  if (scene.stress)
+    columns.insert(columns.end(), {{"von_mises_max", false, "Pa"}, {"von_mises_max_depth", false, "m"}});
   return columns;
 }
 
@@ -92,6 +95,8 @@ std::vector<double> SeriesRow::operator()(const StepData& d) {
   if (const ProfileContact* pc = sim_.profile())
     row.insert(row.end(), {pc->normal.approach, pc->normal.contact_area});
   if (d.wear) row.insert(row.end(), {double(d.cycle), double(d.jump), d.wear->volume(), d.wear->max_depth()});
+  // Filled in by the run where it computes the step's stress field (run_scene).
+  if (sim_.scene().stress) row.insert(row.end(), 2, std::numeric_limits<double>::quiet_NaN());
   return row;
 }
 

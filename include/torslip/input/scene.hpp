@@ -232,6 +232,18 @@ struct WearConfig {
 // max_depth_step when left out: this fraction of the elastic approach at the first normal solve.
 inline constexpr double default_depth_step_fraction = 0.02;
 
+// The stress field inside the bodies (docs/SCENE.md, "stress"): at the cell centres of a box that
+// reaches `margin` times the contact's size beyond it on each side, at the given depths, for the
+// steps asked; each body in its own frame (include/torslip/stress/stress.hpp).
+struct StressConfig {
+  bool body1 = true, body2 = false;  // body: 1 | 2 | both
+  std::vector<double> depths;        // m below the surface, ascending, >= 0
+  double margin = 0.25;              // fraction of the contact's larger extent
+  enum class Steps { all, last, list } steps = Steps::all;
+  std::vector<long long> step_list;  // Steps::list: 0-based rows of the series, ascending
+  Mark mark;
+};
+
 struct SceneConfig {
   std::string path;  // the scene file as given (for messages and to resolve relative paths)
   std::string text;  // the whole file, stored in the output's `config` attribute
@@ -244,6 +256,7 @@ struct SceneConfig {
   SolverConfig solver;
   OutputConfig output;
   std::optional<WearConfig> wear;
+  std::optional<StressConfig> stress;  // absent: no stress field is computed
 };
 
 // The solver-choice policy (resolved_method) is in torslip/input/solver_choice.hpp.
