@@ -321,16 +321,20 @@ void print_summary(std::ostream& log, const SceneConfig& scene, const Simulation
         << " stepped cycles, worn volume " << w->volume() << " m^3, deepest " << w->max_depth() << " m\n";
 }
 
+// The stress field the scene asks for, or null; refused (a rigid body, rings, a box too large)
+// before any file is made.
+std::unique_ptr<SubsurfaceStress> subsurface_stress(const Simulation& sim) {
+  if (!sim.scene().stress) return nullptr;
+  return std::make_unique<SubsurfaceStress>(sim.scene(), sim.grid(), sim.method() == Method::axisym,
+                                            sim.planned_steps());
+}
+
 }  // namespace
 
 RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostream& log, std::ostream& err) {
   Simulation sim(scene);
   const ContactGrid& grid = sim.grid();
-  // Refused (rigid body, rings, too large) before any file is made.
-  std::unique_ptr<SubsurfaceStress> stress =
-      scene.stress ? std::make_unique<SubsurfaceStress>(scene, grid, sim.method() == Method::axisym,
-                                                        sim.planned_steps())
-                   : nullptr;
+  const std::unique_ptr<SubsurfaceStress> stress = subsurface_stress(sim);
   const std::vector<Column> columns = series_columns(sim);
   const std::string h5 = output_path(opt.hdf5_path, scene.output.file, scene, ".h5");
   const std::string csv = output_path(opt.csv_path, scene.output.csv, scene, ".csv");
