@@ -174,6 +174,18 @@ TEST(Fatigue, EnclosingBallHoldsEveryPointAndIsTight) {
   EXPECT_EQ(minimum_enclosing_ball(Eigen::MatrixXd::Ones(5, 4)).radius, 0.0);
 }
 
+// The plane's circle (the shear path's) agrees with the general ball, on scattered points and on
+// a path with many points on its circle.
+TEST(Fatigue, SmallestCircleAgreesWithTheBall) {
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Matrix2Xd points = Eigen::Matrix2Xd::Random(2, 5 + 7 * trial);
+    EXPECT_NEAR(smallest_circle_radius(points), minimum_enclosing_ball(points).radius, 1e-12);
+  }
+  Eigen::Matrix2Xd ring(2, 40);
+  for (int t = 0; t < 40; ++t) ring.col(t) << 3.0 * std::cos(0.3 * t), 3.0 * std::sin(0.3 * t);
+  EXPECT_NEAR(smallest_circle_radius(ring), 3.0, 1e-12);
+}
+
 TEST(Fatigue, RuizIsTheProductOfTensionTractionAndSlip) {
   Eigen::VectorXd sigma(3), q(3), slip(3);
   sigma << 3.0e8, -1.0e8, 2.0e8;

@@ -43,6 +43,9 @@ struct EnclosingBall {
 };
 EnclosingBall minimum_enclosing_ball(const Eigen::MatrixXd& points, double tolerance = 1e-12);
 
+// The same in the plane (the shear path on a plane), by Welzl's incremental algorithm: the radius.
+double smallest_circle_radius(const Eigen::Matrix2Xd& points);
+
 // The deviatoric path in the five-dimensional space where the Euclidean norm is √J2
 // (5 × steps): ((2σxx − σyy − σzz)/(2√3), (σyy − σzz)/2, σyz, σxz, σxy).
 Eigen::MatrixXd deviatoric_path(const StressHistory& history);
@@ -61,10 +64,11 @@ InvariantIndices invariant_indices(const StressHistory& history, const FatigueLi
 
 // The plane search of the critical-plane criteria: a near-uniform grid of normals over the
 // hemisphere at `coarse_step` (rad), then a pattern search on the tangent plane from each of the
-// `candidates` best grid normals, halving its step until it is below `finest_step` (rad).
+// `candidates` highest local maxima of the grid (no higher grid normal within 1.05 steps), halving its step
+// until it is below `finest_step` (rad).
 struct PlaneSearch {
-  double coarse_step = 10.0 * 3.14159265358979323846 / 180.0;
-  int candidates = 3;
+  double coarse_step = 5.0 * 3.14159265358979323846 / 180.0;
+  int candidates = 8;
   double finest_step = 1e-5;
   bool refine = true;  // false: the grid's best normal only (to measure the grid's own error)
 };
