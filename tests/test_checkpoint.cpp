@@ -15,6 +15,7 @@
 #include "fixtures.hpp"
 #include "torslip/checkpoint/checkpoint.hpp"
 #include "torslip/run/simulation.hpp"
+#include "torslip/wear/wear.hpp"
 
 using namespace torslip;
 using namespace torslip::testing;
@@ -26,6 +27,8 @@ struct Row {
   std::size_t index = 0;
   double M = 0.0, twist = 0.0, dx = 0.0, dy = 0.0, Fx = 0.0, Fy = 0.0, dissipation = 0.0, residual = 0.0;
   int iterations = 0;
+  long long cycle = 0, jump = 0;
+  double wear_volume = 0.0, wear_depth_max = 0.0, load = 0.0;
   Eigen::VectorXd F, s;
   Eigen::VectorXi slip;
   bool operator==(const Row&) const = default;
@@ -33,8 +36,13 @@ struct Row {
 
 Row row_of(const StepData& d) {
   const ContactState& s = *d.state;
-  return {d.index,       s.M,        s.motion.twist, s.motion.dx, s.motion.dy, s.Fx,  s.Fy,
-          d.dissipation, d.residual, d.iterations,   s.F,         s.s,         s.slip};
+  Row r{d.index, s.M,  s.motion.twist, s.motion.dx, s.motion.dy,
+        s.Fx,    s.Fy, d.dissipation,  d.residual,  d.iterations};
+  r.cycle = d.cycle, r.jump = d.jump;
+  if (d.wear) r.wear_volume = d.wear->volume(), r.wear_depth_max = d.wear->max_depth();
+  if (d.normal_force) r.load = d.normal_force->sum();
+  r.F = s.F, r.s = s.s, r.slip = s.slip;
+  return r;
 }
 
 std::vector<Row> whole_run(const SceneConfig& scene) {
@@ -136,19 +144,63 @@ TEST(Checkpoint, WriteCutOffLeavesThePreviousCheckpoint) {
   EXPECT_EQ(back->step, 4u);
 }
 
-TEST(Checkpoint, RunsNotCoveredYetAreRefused) {
-  const std::string wear =
+// A wear run with cycle jumping (a ramp to the mean, the cycle, an unloading ramp; energy law),
+// stopped in the ramp, part-way through a stepped cycle, at a stepped cycle's last step (after its
+// jump) and in the unloading ramp: every later step, and the worn depth at the end, bit for bit. A
+// profile contact whose P changes likewise.
+TEST(Checkpoint, WearAndChangingLoadResumeBitForBit) {
+  const auto d = temp_dir("checkpoint", "wear");
+  const std::string ball =
       "bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - {E: 210.0e9, nu: 0.3}\nfriction: 0.4\n"
       "contact:\n  profile:\n    body1: {sphere: {R: 0.01}}\n    body2: {flat: {}}\n    P: 300.0\n"
-      "    window: {size: [1.2e-3, 1.2e-3]}\ngrid: {n: 12}\nhistory:\n  control: twist\n  segments:\n"
-      "    - cycle: {amplitude: 0.004, cycles: 1, steps_per_cycle: 8}\n"
-      "wear: {law: energy, coefficient: 2.0e-12, cycles: 10}\n";
-  const Simulation sim(parse_scene(wear, "w.yaml"));
+      "    window: {size: [1.2e-3, 1.2e-3]}\ngrid: {n: 12}\nhistory:\n  control: twist\n  segments:\n";
+  const SceneConfig wear =
+      parse_scene(ball +
+                      "    - ramp: {to: 0.002, steps: 2}\n"
+                      "    - cycle: {mean: 0.002, amplitude: 0.004, cycles: 1, steps_per_cycle: 8}\n"
+                      "    - ramp: {to: 0.0, steps: 3}\n"
+                      "solver: {method: cone, tolerance: 1.0e-10}\n"
+                      "wear: {law: energy, coefficient: 2.0e-12, cycles: 40}\n",
+                  "wear.yaml");
+  const std::vector<Row> whole = whole_run(wear);
+  ASSERT_GT(whole.size(), 30u);
+  ASSERT_LT(whole.size(), 2u + 8u * 40u + 3u) << "cycles were jumped over";
+  std::size_t cycle_end = 0;  // a stepped cycle's last step, after the first
+  for (std::size_t i = 12; i < whole.size() && !cycle_end; ++i)
+    if (whole[i].jump > 0) cycle_end = i + 1;
+  ASSERT_GT(cycle_end, 0u);
+  for (std::size_t k : {std::size_t{1}, std::size_t{13}, cycle_end, whole.size() - 2}) {
+    const std::string file = (d / ("w" + std::to_string(k) + ".h5")).string();
+    expect_same(resumed_run(wear, k, file), whole, "wear, stopped after " + std::to_string(k) + " steps");
+    Simulation check(wear);
+    std::string message;
+    const auto c = read_checkpoint(file);
+    ASSERT_TRUE(c.has_value());
+    ASSERT_EQ(check.resume(*c, nullptr, nullptr, message), RunStatus::done);
+    Simulation full(wear);
+    ASSERT_EQ(full.run(nullptr, nullptr, message), RunStatus::done);
+    EXPECT_EQ(check.wear()->depth(), full.wear()->depth()) << k;
+  }
+  const SceneConfig load = parse_scene(ball +
+                                           "    - ramp: {to: {twist: 0.002, P: 600.0}, steps: 4}\n"
+                                           "    - ramp: {to: {twist: -0.001, P: 200.0}, steps: 4}\n"
+                                           "solver: {method: cone, tolerance: 1.0e-10}\n",
+                                       "load.yaml");
+  expect_same(resumed_run(load, 5, (d / "load.h5").string()), whole_run(load), "a changing profile load");
+}
+
+TEST(Checkpoint, RunsNotCoveredYetAreRefused) {
+  const std::string coupled =
+      "bodies:\n  - {E: 210.0e9, nu: 0.3}\n  - {E: 70.0e9, nu: 0.22}\nfriction: 0.4\n"
+      "contact:\n  profile:\n    body1: {sphere: {R: 0.01}}\n    body2: {flat: {}}\n    P: 100.0\n"
+      "grid: {n: 12}\nhistory:\n  control: moment\n  segments:\n    - ramp: {to: 0.002, steps: 2}\n"
+      "solver: {method: cone, coupling: full, loading_steps: 2}\n";
+  const Simulation sim(parse_scene(coupled, "c.yaml"));
   try {
     (void)sim.checkpoint();
-    ADD_FAILURE() << "a wear run's checkpoint";
+    ADD_FAILURE() << "a coupled run's checkpoint";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("checkpoints do not cover a wear run"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("checkpoints do not cover a coupled run"), std::string::npos)
         << e.what();
   }
   // A checkpoint of another grid.

@@ -26,6 +26,17 @@ void write_scalars(hid_t g, const Checkpoint& c, const std::string& path) {
   };
   u64("target", c.target);
   u64("step", c.step);
+  u64("reached", c.reached);
+  u64("has_normal", c.has_normal ? 1 : 0);
+  u64("normal_solves", static_cast<std::size_t>(c.normal_solves));
+  u64("last_jump", static_cast<std::size_t>(c.last_jump));
+  u64("cycles_done", static_cast<std::size_t>(c.cycles_done));
+  u64("cycles_stepped", static_cast<std::size_t>(c.cycles_stepped));
+  u64("cycle_cut", c.cycle_cut ? 1 : 0);
+  f64("load", c.load);
+  f64("normal_approach", c.normal.approach);
+  f64("normal_contact_area", c.normal.contact_area);
+  f64("cycle_start_dissipation", c.cycle_start_dissipation);
   f64("dissipation", c.dissipation);
   f64("M", c.state.M);
   f64("Fx", c.state.Fx);
@@ -45,6 +56,15 @@ void write_group(hid_t file, const Checkpoint& c, const std::string& path) {
   h5::write_vector_at(g.get(), at, "slip", H5T_STD_I32LE, H5T_NATIVE_INT, s.slip.data(), s.slip.size(), "",
                       path);
   h5::write_vector_at(g.get(), at, "P", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s.P.data(), s.P.size(), "N", path);
+  const auto vec = [&](const char* name, const Eigen::VectorXd& v, const char* units) {
+    h5::write_vector_at(g.get(), at, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size(), units,
+                        path);
+  };
+  vec("normal_pressure", c.normal.pressure, "Pa");
+  vec("normal_gap", c.normal.gap, "m");
+  vec("wear_depth", c.wear_depth, "m");
+  vec("wear_pending", c.wear_pending, "m");
+  vec("wear_last_rate", c.wear_last_rate, "m");
   write_scalars(g.get(), c, path);
 }
 
@@ -76,6 +96,29 @@ Checkpoint read_group(hid_t file, const char* name, const std::string& path) {
   c.target = read_attribute<unsigned long long>(g.get(), "target", H5T_NATIVE_ULLONG, path);
   c.step = read_attribute<unsigned long long>(g.get(), "step", H5T_NATIVE_ULLONG, path);
   c.dissipation = read_attribute<double>(g.get(), "dissipation", H5T_NATIVE_DOUBLE, path);
+  const auto u64 = [&](const char* name) {
+    return read_attribute<unsigned long long>(g.get(), name, H5T_NATIVE_ULLONG, path);
+  };
+  const auto f64 = [&](const char* name) {
+    return read_attribute<double>(g.get(), name, H5T_NATIVE_DOUBLE, path);
+  };
+  c.reached = u64("reached");
+  c.has_normal = u64("has_normal") != 0;
+  c.normal_solves = static_cast<int>(u64("normal_solves"));
+  c.last_jump = static_cast<long long>(u64("last_jump"));
+  c.cycles_done = static_cast<long long>(u64("cycles_done"));
+  c.cycles_stepped = static_cast<long long>(u64("cycles_stepped"));
+  c.cycle_cut = u64("cycle_cut") != 0;
+  c.load = f64("load");
+  c.normal.approach = f64("normal_approach");
+  c.normal.contact_area = f64("normal_contact_area");
+  c.normal.converged = true;
+  c.cycle_start_dissipation = f64("cycle_start_dissipation");
+  c.normal.pressure = vector_of(read_doubles(g.get(), "normal_pressure", path));
+  c.normal.gap = vector_of(read_doubles(g.get(), "normal_gap", path));
+  c.wear_depth = vector_of(read_doubles(g.get(), "wear_depth", path));
+  c.wear_pending = vector_of(read_doubles(g.get(), "wear_pending", path));
+  c.wear_last_rate = vector_of(read_doubles(g.get(), "wear_last_rate", path));
   ContactState& s = c.state;
   s.M = read_attribute<double>(g.get(), "M", H5T_NATIVE_DOUBLE, path);
   s.Fx = read_attribute<double>(g.get(), "Fx", H5T_NATIVE_DOUBLE, path);

@@ -64,11 +64,21 @@ void ProfileNormal::solve(double P, const Eigen::VectorXd& worn) {
       throw SolverError(m.str());
     }
   }
+  take(std::move(s));
+}
+
+void ProfileNormal::take(NormalSolution s) {
+  const double h2 = K_.lattice().h * K_.lattice().h;
   for (std::size_t k = 0; k < cell_.size(); ++k) {
     force_[k] = s.pressure[cell_[k]] * h2;
     area_[k] = force_[k] > 0.0 ? h2 : 0.0;
   }
   solution_ = std::move(s);
+}
+
+void ProfileNormal::restore(NormalSolution s, int solves) {
+  take(std::move(s));
+  solves_ = solves;
 }
 
 }  // namespace torslip

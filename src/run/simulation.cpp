@@ -203,7 +203,7 @@ SceneConfig Simulation::largest_contact() const {
   return largest;
 }
 
-void Simulation::set_normal_load(double P) {
+void Simulation::set_normal_load(double P, const NormalSolution* restored, int solves) {
   Eigen::VectorXd force;
   if (ring_problem_) {  // the rings of the largest contact, loaded by the Hertz pressure at P
     const HertzConfig& hz = *scene_.contact.hertz;
@@ -216,14 +216,14 @@ void Simulation::set_normal_load(double P) {
     // worn: solved again from itself it would take 0 iterations, which the log would report.
     const bool set_up = normal_ && normal_->solves() == 0 && (!wear_ || wear_->max_depth() == 0.0) &&
                         P == largest_contact().contact.profile->P;
-    if (normal_ && !set_up) {  // a profile contact: the normal problem again, with the worn depth in the gap
-      normal_->solve(P, wear_ ? wear_->depth() : Eigen::VectorXd::Zero(grid_.size()));
+    if (normal_) {  // a profile contact: the normal problem again, with the worn depth in the gap
+      if (restored)
+        normal_->restore(*restored, solves);
+      else if (!set_up)
+        normal_->solve(P, wear_ ? wear_->depth() : Eigen::VectorXd::Zero(grid_.size()));
       force = normal_->force();
       load_area_ = normal_->area();
       profile_->normal = normal_->solution();
-    } else if (set_up) {
-      force = normal_->force();
-      load_area_ = normal_->area();
     } else {
       hertz_element_loads(scene_, grid_, P, load_area_, force);
     }

@@ -3,49 +3,90 @@
 #include <stdexcept>
 
 #include "torslip/checkpoint/checkpoint.hpp"
+#include "torslip/normal/profile_contact.hpp"
+#include "torslip/normal/profile_load.hpp"
 #include "torslip/run/simulation.hpp"
+#include "torslip/wear/wear.hpp"
 
 namespace torslip {
 
+namespace {
+constexpr std::size_t none = static_cast<std::size_t>(-1);
+}  // namespace
+
 std::string Simulation::not_checkpointable() const {
-  if (wear_) return "a wear run (its worn depths and jump state are not in a checkpoint yet)";
   if (coupling_ != Coupling::none)
     return "a coupled run (its normal solve's state is not in a checkpoint yet)";
-  if (scene_.history.varying_load)
-    return "a run whose normal load changes (its normal solve is not in a checkpoint yet)";
   return "";
+}
+
+// The target after the last one run() stepped: in the cycle segment, after a stepped cycle's last
+// step, the segment's first again until the cycles are reached, then the target after the segment.
+std::size_t Simulation::next_target() const {
+  if (last_target_ == none) return 0;
+  const std::size_t next = last_target_ + 1;
+  if (!wear_ || last_target_ < cycle_begin_ || next != cycle_begin_ + stepped_cycle()) return next;
+  return cycles_done_ < cycles_total_ ? cycle_begin_ : cycle_end_;
 }
 
 Checkpoint Simulation::checkpoint() const {
   if (const std::string why = not_checkpointable(); !why.empty())
     throw std::runtime_error("checkpoints do not cover " + why);
   Checkpoint c;
-  const bool stepped = last_target_ != static_cast<std::size_t>(-1);
-  c.target = stepped ? last_target_ + 1 : 0;
+  const bool stepped = last_target_ != none;
+  c.target = next_target();
   c.step = stepped ? last_step_ + 1 : 0;
+  c.reached = stepped ? last_target_ + 1 : 0;
   c.state = stepped ? state_ : start_state();
   c.dissipation = stepped ? dissipation_ : 0.0;
+  c.load = load_;
+  if (normal_) c.has_normal = true, c.normal = normal_->solution(), c.normal_solves = normal_->solves();
+  if (wear_) {
+    c.wear_depth = wear_->depth(), c.wear_pending = wear_->pending(), c.wear_last_rate = wear_->last_rate();
+    c.last_jump = wear_->last_jump();
+    c.cycles_done = cycles_done_, c.cycles_stepped = cycles_stepped_;
+    c.cycle_start_dissipation = cycle_start_dissipation_, c.cycle_cut = cycle_cut_;
+  }
   return c;
+}
+
+// Refuses a checkpoint that cannot be this scene's run (another grid, history or kind of run).
+void Simulation::check_checkpoint(const Checkpoint& c) const {
+  const auto n = static_cast<Eigen::Index>(grid_.size());
+  const bool fits =
+      c.state.F.size() == 2 * n && c.state.s.size() == 2 * n && c.state.slip.size() == n &&
+      c.target <= targets_.size() && c.reached <= targets_.size() && c.has_normal == bool(normal_) &&
+      (wear_ ? c.wear_depth.size() == n && c.wear_pending.size() == n : c.wear_depth.size() == 0);
+  if (!fits)
+    throw std::runtime_error(
+        "the checkpoint is not one of this scene's runs: " + std::to_string(c.state.slip.size()) +
+        " elements and target " + std::to_string(c.target) + " against the scene's " + std::to_string(n) +
+        " elements and " + std::to_string(targets_.size()) + " targets" +
+        (c.has_normal != bool(normal_) || (c.wear_depth.size() > 0) != bool(wear_)
+             ? ", or a run with another normal load or wear"
+             : ""));
 }
 
 RunStatus Simulation::resume(const Checkpoint& from, const std::function<void(const StepData&)>& on_step,
                              const std::function<bool()>& interrupted, std::string& message) {
   if (const std::string why = not_checkpointable(); !why.empty())
     throw std::runtime_error("cannot resume " + why);
-  const auto n = static_cast<Eigen::Index>(grid_.size());
-  if (from.state.F.size() != 2 * n || from.state.s.size() != 2 * n || from.state.slip.size() != n ||
-      from.target > targets_.size() || from.step > from.target)
-    throw std::runtime_error(
-        "the checkpoint is not one of this scene's runs: " + std::to_string(from.state.slip.size()) +
-        " elements and target " + std::to_string(from.target) + " against the scene's " + std::to_string(n) +
-        " elements and " + std::to_string(targets_.size()) + " targets");
+  check_checkpoint(from);
   restart();
   state_ = from.state;
   dissipation_ = from.dissipation;
   stepped_ = true;  // run() or resume() again starts from the unloaded state
-  last_target_ = from.target == 0 ? static_cast<std::size_t>(-1) : from.target - 1;
-  last_step_ = from.step == 0 ? static_cast<std::size_t>(-1) : from.step - 1;
-  return walk(from.target, from.step, on_step, interrupted, message);
+  if (wear_) {
+    wear_->restore(from.wear_depth, from.wear_pending, from.wear_last_rate, from.last_jump);
+    cycles_done_ = from.cycles_done, cycles_stepped_ = from.cycles_stepped;
+    cycle_start_dissipation_ = from.cycle_start_dissipation, cycle_cut_ = from.cycle_cut;
+  }
+  if (scene_.history.varying_load)
+    set_normal_load(from.load, from.has_normal ? &from.normal : nullptr, from.normal_solves);
+  last_target_ = from.reached == 0 ? none : from.reached - 1;
+  last_step_ = from.step == 0 ? none : from.step - 1;
+  const Target before = from.reached == 0 ? Target{} : targets_[from.reached - 1];
+  return walk(from.target, from.step, before, on_step, interrupted, message);
 }
 
 }  // namespace torslip

@@ -251,13 +251,13 @@ RunStatus Simulation::run(const std::function<void(const StepData&)>& on_step,
                           const std::function<bool()>& interrupted, std::string& message) {
   restart();
   last_target_ = last_step_ = driven_step;
-  return walk(0, 0, on_step, interrupted, message);
+  return walk(0, 0, Target{}, on_step, interrupted, message);
 }
 
-RunStatus Simulation::walk(std::size_t first, std::size_t index,
+RunStatus Simulation::walk(std::size_t first, std::size_t index, const Target& before,
                            const std::function<void(const StepData&)>& on_step,
                            const std::function<bool()>& interrupted, std::string& message) {
-  StepTarget reached = step_target(scene_.history, first == 0 ? Target{} : targets_[first - 1]);
+  StepTarget reached = step_target(scene_.history, before);
   for (std::size_t i = first; i < targets_.size(); ++i) {
     if (!wear_ || targets_[i].segment != cycle_segment_) {
       const RunStatus s = run_target(targets_[i], i, index++, false, reached, on_step, interrupted, message);
@@ -267,11 +267,11 @@ RunStatus Simulation::walk(std::size_t first, std::size_t index,
     // The cycle segment: its first period (one cycle, stepped_cycle() steps) stepped, then jumped
     // over, until wear.cycles are reached, whatever the segment's own `cycles` (every period of a
     // constant amplitude is the same); the history goes on after the segment's last period.
-    const std::size_t end = i + stepped_cycle();
-    while (cycles_done_ < cycles_total_) {
-      cycle_start_dissipation_ = dissipation_;
-      cycle_cut_ = false;
-      for (std::size_t j = i; j < end; ++j) {
+    // A resumed run may start part-way through a stepped cycle (at i > cycle_begin_).
+    const std::size_t end = cycle_begin_ + stepped_cycle();
+    for (std::size_t j = i; cycles_done_ < cycles_total_; j = cycle_begin_) {
+      if (j == cycle_begin_) cycle_start_dissipation_ = dissipation_, cycle_cut_ = false;
+      for (; j < end; ++j) {
         const RunStatus s =
             run_target(targets_[j], j, index++, j + 1 == end, reached, on_step, interrupted, message);
         if (s != RunStatus::done) return s;

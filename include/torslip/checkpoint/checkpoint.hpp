@@ -2,15 +2,17 @@
 // resumed from it (Simulation::resume) computes what the run that never stopped does, bit for bit;
 // written into and read back from an HDF5 file's /checkpoint group.
 //
-// This first step covers runs whose next step depends on the tangential state alone: no wear, no
-// coupling of the normal and tangential problems, a normal load that does not change
-// (Simulation::checkpoint refuses the others, saying so). The program does not write checkpoints
-// yet (no output.checkpoint, no --resume).
+// It covers runs without a coupling of the normal and tangential problems (Simulation::checkpoint
+// refuses those, saying so): the tangential state, a changing normal load (with a profile contact,
+// the last normal solution, from which the next solve starts) and wear (the worn and pending
+// depths, the last jump, the cycle counters, the place in the stepped cycle). The program does not
+// write checkpoints yet (no output.checkpoint, no --resume).
 #pragma once
 #include <cstddef>
 #include <optional>
 #include <string>
 
+#include "torslip/normal/normal.hpp"
 #include "torslip/solvers/problem.hpp"
 
 namespace torslip {
@@ -20,6 +22,20 @@ struct Checkpoint {
   std::size_t step = 0;      // the next step's index (the steps recorded so far)
   ContactState state;        // the tangential state after the last step: forces, slips, motion
   double dissipation = 0.0;  // J, so far
+  std::size_t reached = 0;   // 1 + the index of the target the last step reached; 0: none
+  // A normal load that changes: the load of the current friction bounds (N) and, for a profile
+  // contact (has_normal), its last normal solution and the solves so far.
+  double load = 0.0;
+  bool has_normal = false;
+  NormalSolution normal;
+  int normal_solves = 0;
+  // Wear (empty depths without): the worn and pending depths and the last jump's wear per
+  // element (m), the last jump, the cycles reached and stepped, the dissipation at the stepped
+  // cycle's start (J) and whether wear entered the gap within that cycle.
+  Eigen::VectorXd wear_depth, wear_pending, wear_last_rate;
+  long long last_jump = 0, cycles_done = 0, cycles_stepped = 0;
+  double cycle_start_dissipation = 0.0;
+  bool cycle_cut = false;
 };
 
 // Writes `c` as the group /checkpoint of the HDF5 file at `path` (created when it does not exist,

@@ -27,6 +27,9 @@ class ProfileNormal {
   const Eigen::VectorXd& force() const { return force_; }  // per element, N
   const Eigen::VectorXd& area() const { return area_; }    // per element inside the contact, m²
   int solves() const { return solves_; }
+  // Takes `s` as the last solve's solution, as solve() leaves it, and `solves` as the count so far:
+  // a run resumed from a checkpoint starts its next solve from the pressure the run had.
+  void restore(NormalSolution s, int solves);
 
  private:
   NormalOperator K_;
@@ -35,6 +38,7 @@ class ProfileNormal {
   std::vector<char> on_grid_;    // per cell
   NormalSolution solution_;
   Eigen::VectorXd force_, area_;
+  void take(NormalSolution s);  // the solution, and each element's force and area from it
   int solves_ = 0;
 };
 

@@ -21,6 +21,7 @@ struct NormalSolution;
 class WearModel;
 struct StepSums;    // a step's solve, summed over its substeps (src/run/simulation_steps.cpp)
 struct Checkpoint;  // torslip/checkpoint/checkpoint.hpp
+struct NormalSolution;
 class CoupledContact;
 class CoupledStepSolver;
 struct LoadingStage;
@@ -213,10 +214,13 @@ class Simulation {
   std::size_t cycle_begin_ = 0, cycle_end_ = 0;
   // run()'s last recorded step: its target's index and its own (npos before any).
   std::size_t last_target_ = static_cast<std::size_t>(-1), last_step_ = static_cast<std::size_t>(-1);
-  // run()'s walk through the targets from target `first` (the one before it reached), step index
-  // `index`.
-  RunStatus walk(std::size_t first, std::size_t index, const std::function<void(const StepData&)>& on_step,
+  // run()'s walk through the targets from target `first`, step index `index`, `before` the target
+  // the last step reached.
+  RunStatus walk(std::size_t first, std::size_t index, const Target& before,
+                 const std::function<void(const StepData&)>& on_step,
                  const std::function<bool()>& interrupted, std::string& message);
+  std::size_t next_target() const;                   // the target after run()'s last step
+  void check_checkpoint(const Checkpoint& c) const;  // throws where c cannot be this scene's run
   // Why run() cannot be checkpointed yet; empty where it can.
   std::string not_checkpointable() const;
   // run()'s estimate of the steps left after target i (StepData::steps_left).
@@ -257,7 +261,8 @@ class Simulation {
   void set_up_grid_solver(const Compliance& compliance);
   // A normal load that changes: the element (or ring) loads at P, the friction bounds and the
   // largest moment.
-  void set_normal_load(double P);
+  // restored: a checkpoint's normal solution at P, taken instead of solving again.
+  void set_normal_load(double P, const NormalSolution* restored = nullptr, int solves = 0);
   // The scene with the largest normal load of its history (the contact the grid or rings cover).
   SceneConfig largest_contact() const;
   double load_ = 0.0;          // the normal load of the current friction bounds, N

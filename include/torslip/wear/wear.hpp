@@ -44,6 +44,13 @@ class WearModel {
   // wear applied within a stepped cycle or outside the cycle segment.
   void apply(long long cycles, bool jump);
 
+  // What a checkpoint keeps (the pending wear, the last jump's wear per element) and restores.
+  const Eigen::VectorXd& pending() const { return pending_; }
+  const Eigen::VectorXd& last_rate() const { return last_rate_; }
+  void restore(const Eigen::VectorXd& depth, const Eigen::VectorXd& pending, const Eigen::VectorXd& last_rate,
+               long long last_jump) {
+    depth_ = depth, pending_ = pending, last_rate_ = last_rate, last_jump_ = last_jump;
+  }
   const Eigen::VectorXd& depth() const { return depth_; }  // worn depth per element, both bodies, m
   double volume() const { return depth_.dot(area_); }      // m³, both bodies
   double max_depth() const { return depth_.size() ? depth_.maxCoeff() : 0.0; }
