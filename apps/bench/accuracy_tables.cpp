@@ -12,13 +12,15 @@
 namespace torslip::bench {
 namespace {
 
-// CONTACT's own figures on this scene, measured on a 2-core machine of this kind (not here):
-// whole run and the largest moment error over the 30 steps (its moments printed to 4 digits).
+// CONTACT's own figures on this scene, its whole runs measured on one 2-core machine of this kind,
+// not side by side with these rows: whole run and the largest moment error over the 30 steps (its
+// moments printed to 4 digits), by grid. Each accuracy level is compared with the coarsest of
+// them that reaches it: 0.010 N·mm costs CONTACT its 100-across run, not its 300-across one.
 struct Published {
   int across;
   double run, error;  // s, N·m
 };
-constexpr Published kContact[] = {{40, 0.78, 0.05e-3}, {300, 151.0, 0.01e-3}};
+constexpr Published kContact[] = {{40, 0.78, 0.05e-3}, {100, 6.6, 0.010e-3}, {300, 151.0, 0.010e-3}};
 
 const char* form_label(TorsionForm form) {
   return form == TorsionForm::hertz ? "Hertz pressure" : "profile (own normal solve)";
@@ -92,11 +94,12 @@ const AccuracyRow* cheapest(const std::vector<AccuracyRow>& rows, TorsionForm fo
   return best;
 }
 
-// CONTACT's cheapest figure within `level`, or none.
+// CONTACT's coarsest grid within `level`, or none.
 const Published* contact_within(double level) {
+  const Published* best = nullptr;
   for (const Published& p : kContact)
-    if (p.error <= level) return &p;
-  return nullptr;
+    if (p.error <= level && (!best || p.across < best->across)) best = &p;
+  return best;
 }
 
 std::string reached(const AccuracyRow* t) {
@@ -112,13 +115,14 @@ std::string ratio(const AccuracyRow* t, const Published* c) {
 void level_table(const std::vector<AccuracyRow>& rows, double M_max, std::ostream& out) {
   out << "\n| accuracy (of M_max) | N·mm | Hertz pressure: grid, whole run (warm cache) | profile: grid, "
          "whole run "
-         "(warm cache) | CONTACT (measured elsewhere): grid, whole run | Hertz / CONTACT | profile / CONTACT "
-         "|\n"
+         "(warm cache) | CONTACT (measured elsewhere, not side by side): coarsest grid within, whole run | "
+         "Hertz / CONTACT | profile / CONTACT |\n"
          "|---|---|---|---|---|---|---|\n";
-  // Round levels, and CONTACT's own two (0.05 and 0.01 N·mm): between them its time is the same.
-  std::vector<double> levels = {1e-2, 1e-3, 5e-4, kContact[0].error / M_max, 3e-4, kContact[1].error / M_max,
-                                1e-4};
+  // Round levels, and CONTACT's own (0.05 and 0.010 N·mm): between two of them its time is the same.
+  std::vector<double> levels = {1e-2, 1e-3, 5e-4, 3e-4, 1e-4};
+  for (const Published& p : kContact) levels.push_back(p.error / M_max);
   std::sort(levels.rbegin(), levels.rend());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   for (double level : levels) {
     const double e = level * M_max;
     const AccuracyRow* hz = cheapest(rows, TorsionForm::hertz, e);
@@ -168,8 +172,10 @@ void accuracy_section(const std::vector<int>& grids, const std::vector<TorsionFo
   grid_table(rows, M_max, out);
   error_table(rows, out);
   level_table(rows, M_max, out);
-  out << "\nCONTACT's figures were measured on a 2-core machine of this kind, not in this run: 0.78 s at 40 "
-         "across (within 0.05 N·mm), 151 s at 300 across (within 0.01 N·mm, the 4 digits it prints).\n";
+  out << "\nCONTACT's figures were measured on one 2-core machine of this kind, not side by side with this "
+         "run: 0.78 s at 40 across (within 0.05 N·mm), 6.6 s at 100 across and 151 s at 300 across (within "
+         "0.010 N·mm, the 4 digits it prints); each level is set against the coarsest of its grids that "
+         "reaches it.\n";
   if (!csv.empty()) write_csv(rows, M_max, csv);
 }
 
