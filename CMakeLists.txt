@@ -17,6 +17,14 @@ option(TORSLIP_NATIVE "Optimise for this machine's processor" ON)
 if(TORSLIP_NATIVE)
   add_compile_options(-march=native)
 endif()
+# GCC 12 reports false positives inside two of its own headers (AVX-512 intrinsics inlined from
+# Eigen, std::string's copies) in every project function that inlines them, system headers or not:
+# those headers are read first, under a pragma that silences only what lies in them (the GCC bugs
+# are named in cmake/gcc12_header_warnings.hpp). The project's own warnings stay on.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-include${CMAKE_CURRENT_SOURCE_DIR}/cmake/gcc12_header_warnings.hpp>)
+endif()
 # CI's checking build (scripts/check.sh): warnings are errors in project code (Eigen, HDF5 and the
 # other libraries are included as system headers, so their own warnings stay out), and the unit
 # tests run under AddressSanitizer and UndefinedBehaviorSanitizer.

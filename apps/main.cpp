@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,12 +58,45 @@ struct BenchCommand {
   bool channels = false;
 };
 
+// What `torslip run --help` says below the options: the exit codes, the environment variables the
+// program reads and where the documentation is.
+std::string run_help_footer() {
+  using namespace torslip;
+  const std::string docs = std::string(TORSLIP_SOURCE_DIR) + "/docs/";
+  std::ostringstream s;
+  s << "Exit status:\n"
+    << "  " << exit_done << "    done\n"
+    << "  " << exit_bad_input << "    bad input: the message names file:line:column and the key\n"
+    << "  " << exit_solver_failed
+    << "    the solver failed: the message says at which step and why; the files keep "
+    << "every step before it\n"
+    << "  " << exit_gross_slip << "    gross slip under moment control: the files keep every step up to it\n"
+    << "  " << exit_interrupted
+    << "  interrupted by SIGINT or SIGTERM, answered between steps: the files are "
+    << "closed with every finished step\n"
+    << "Environment:\n"
+    << "  TORSLIP_THREADS=N              threads of the FFT transforms on lattices of 512 x 512 cells and "
+       "more\n"
+    << "                                 (default: every hardware thread; smaller lattices use one)\n"
+    << "  TORSLIP_FFTW_WISDOM=FILE|off   FFTW's plan cache (default "
+       "$XDG_CACHE_HOME/torslip/fftw-wisdom-HOST,\n"
+    << "                                 else ~/.cache/torslip/); off plans afresh in every process\n"
+    << "  TORSLIP_PROGRESS_INTERVAL=S    seconds between progress lines when stderr is not a terminal\n"
+    << "                                 (default " << default_progress_interval << ")\n"
+    << "Documentation:\n"
+    << "  " << docs << "USAGE.md   the program: commands, exit status, environment, scenes, plots\n"
+    << "  " << docs << "SCENE.md   the scene file, every key\n"
+    << "  " << docs << "OUTPUT.md  the HDF5 and CSV files, column by column\n";
+  return s.str();
+}
+
 void add_run(CLI::App& app, RunCommand& c) {
   c.app = app.add_subcommand("run", "run a scene file: the load history, step by step");
   c.app->add_option("CONFIG", c.config, "scene file (YAML)")->required();
   c.app->add_option("-o,--output", c.opt.hdf5_path, "HDF5 output (default: the scene's output.file)");
   c.app->add_option("--csv", c.opt.csv_path, "CSV output (default: the scene's output.csv)");
   c.app->add_flag("--quiet,-q", c.opt.quiet, "print errors only");
+  c.app->footer(run_help_footer());
 }
 
 void add_study(CLI::App& app, StudyCommand& c) {
@@ -220,6 +254,8 @@ int main(int argc, char** argv) {
   CLI::App app{"torslip: frictional contact of two elastic bodies under a twisting moment"};
   app.set_version_flag("--version", std::string("torslip ") + TORSLIP_VERSION);
   app.require_subcommand(1);
+  app.footer(
+      "`torslip run --help` also lists the exit codes, the environment variables and the documentation.");
   RunCommand run;
   StudyCommand study;
   BenchCommand bench;

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # CI's checks beyond the test suite: the code's shape (scripts/check_shape.sh), and a build of the
 # project with warnings as errors under AddressSanitizer and UndefinedBehaviorSanitizer whose unit
-# tests (ctest -L unit) must pass. The checking build is generic (no -march=native): GCC 12 reports
-# false maybe-uninitialized warnings inside its own AVX-512 intrinsics when Eigen is inlined into
-# project code on machines that have them.
+# tests (ctest -L unit) must pass. The checking build is generic (no -march=native), the code any
+# x86-64 machine runs; GCC 12's false positives inside its own headers (AVX-512 intrinsics inlined
+# from Eigen, std::string's copies) are silenced where they arise in either build
+# (cmake/gcc12_header_warnings.hpp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

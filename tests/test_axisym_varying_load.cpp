@@ -45,9 +45,13 @@ std::vector<Step> run(const SceneConfig& s, bool check_rings = false) {
           inside += area[k];
           if (!d.state->slip[k] && area[k] > 0.0) stuck += area[k];
           load += (*d.pressure)[k] * sim.grid().area[k];
-          if (check_rings && area[k] == 0.0) EXPECT_EQ(d.state->F[2 * k + 1], 0.0) << "ring " << k;
+          if (check_rings && area[k] == 0.0) {
+            EXPECT_EQ(d.state->F[2 * k + 1], 0.0) << "ring " << k;
+          }
         }
-        if (check_rings) EXPECT_NEAR(load, d.target.side[side_normal], 1e-12 * d.target.side[side_normal]);
+        if (check_rings) {
+          EXPECT_NEAR(load, d.target.side[side_normal], 1e-12 * d.target.side[side_normal]);
+        }
         steps.push_back({d.state->M, stuck / inside});
       },
       nullptr, message);

@@ -81,7 +81,9 @@ void expect_refused(const Case& c, const fs::path& dir) {
   const std::string where =
       path + ":" + std::to_string(c.line) + ":" + (c.column ? std::to_string(c.column) + ":" : "");
   EXPECT_NE(r.output.find(where), std::string::npos) << "expected " << where << " in: " << r.output;
-  if (*c.key) EXPECT_NE(r.output.find(std::string("key '") + c.key + "'"), std::string::npos) << r.output;
+  if (*c.key) {
+    EXPECT_NE(r.output.find(std::string("key '") + c.key + "'"), std::string::npos) << r.output;
+  }
   EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
   // Refused before anything was solved or written.
   EXPECT_FALSE(fs::exists(dir / "out.csv")) << r.output;

@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "exit_status.hpp"
 #include "fixtures.hpp"
 #include "hdf5_reading.hpp"
 
@@ -142,4 +144,34 @@ TEST(Cli, VersionAndHelp) {
   const Result h = run("--help");
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.output.find("run"), std::string::npos);
+}
+
+// `torslip run --help` lists every exit code, every TORSLIP_* variable the program's sources read
+// (found by scanning src/ and apps/ for getenv, so a new one cannot go unlisted) and documentation
+// files that exist.
+TEST(Cli, RunHelpListsExitCodesEnvironmentAndDocs) {
+  const Result h = run("run --help");
+  ASSERT_EQ(h.status, 0) << h.output;
+  for (int code : {torslip::exit_done, torslip::exit_bad_input, torslip::exit_solver_failed,
+                   torslip::exit_gross_slip, torslip::exit_interrupted})
+    EXPECT_TRUE(std::regex_search(h.output, std::regex("\n  " + std::to_string(code) + " +[a-z]")))
+        << "exit code " << code << " not listed:\n"
+        << h.output;
+  const std::regex getenv_call(R"re(getenv\("(TORSLIP_[A-Z_]+)"\))re");
+  int variables = 0;
+  for (const char* dir : {"src", "apps"})
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(TORSLIP_SOURCE_DIR) / dir)) {
+      if (!e.is_regular_file()) continue;
+      std::ifstream in(e.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      for (std::sregex_iterator m(text.begin(), text.end(), getenv_call), end; m != end; ++m, ++variables)
+        EXPECT_NE(h.output.find((*m)[1].str() + "="), std::string::npos)
+            << (*m)[1] << " (read in " << e.path() << ") is not in `torslip run --help`";
+    }
+  EXPECT_GE(variables, 3);  // TORSLIP_THREADS, TORSLIP_FFTW_WISDOM, TORSLIP_PROGRESS_INTERVAL
+  const std::regex doc_path("(/\\S*/docs/[A-Z]+\\.md)");
+  int docs = 0;
+  for (std::sregex_iterator m(h.output.begin(), h.output.end(), doc_path), end; m != end; ++m, ++docs)
+    EXPECT_TRUE(fs::exists((*m)[1].str())) << (*m)[1];
+  EXPECT_GE(docs, 3);
 }

@@ -86,7 +86,9 @@ TEST(Extreme, NearGrossSlipTheStickZoneShrinksToAFewElements) {
   }
   // The last stick elements sit at the centre (the contact's symmetry centre).
   for (int k = 0; k < s->grid.size(); ++k)
-    if (!r.state.slip[k]) EXPECT_LT(std::hypot(s->grid.x[k], s->grid.y[k]), 1.5 * h);
+    if (!r.state.slip[k]) {
+      EXPECT_LT(std::hypot(s->grid.x[k], s->grid.y[k]), 1.5 * h);
+    }
   EXPECT_LE(r.rows[10].stick_elements, 12);
   EXPECT_LE(r.rows.back().stick_elements, 4);
   summary("near_gross_slip", r, detail);

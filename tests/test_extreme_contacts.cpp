@@ -50,10 +50,14 @@ TEST(Extreme, ThinEllipseAndRectangleAtAnyAngle) {
       const double twist = r.rows.back().twist;
       if (deg == 0) twist0 = twist;
       // 90°: the same lattice turned by a right angle, the same problem to rounding.
-      if (deg == 90) EXPECT_NEAR(twist, twist0, 1e-9 * twist0);
+      if (deg == 90) {
+        EXPECT_NEAR(twist, twist0, 1e-9 * twist0);
+      }
       // 30°: a different cutting of the thin side into cut cells; the twist of a strip two
       // elements thick carries that discretisation error, bounded here by 15 %.
-      if (deg == 30) EXPECT_NEAR(twist, twist0, 0.15 * twist0);
+      if (deg == 30) {
+        EXPECT_NEAR(twist, twist0, 0.15 * twist0);
+      }
       double c = 0.0;
       for (const Row& row : r.rows) c = std::max(c, std::hypot(row.dx, row.dy) / std::abs(row.twist));
       summary(name, r,
@@ -120,7 +124,9 @@ TEST(Extreme, RegionOfASingleElement) {
     const double Fb = state.F.segment<2>(2 * kb).norm();
     EXPECT_LE(Fb, gb * (1.0 + 1e-10)) << "the lone element stays on its friction disc, step " << i;
     if (state.slip[kb] && first_slip < 0) first_slip = static_cast<int>(i);
-    if (first_slip >= 0) EXPECT_NEAR(Fb, gb, 1e-9 * gb) << "once slipping, on the circle";
+    if (first_slip >= 0) {
+      EXPECT_NEAR(Fb, gb, 1e-9 * gb) << "once slipping, on the circle";
+    }
     double fx = 0.0, fy = 0.0;
     for (int k = 0; k < s->grid.size(); ++k) fx += state.F[2 * k], fy += state.F[2 * k + 1];
     EXPECT_LE(std::hypot(fx, fy), 1e-9 * s->problem.g.sum());

@@ -164,7 +164,7 @@ TEST_F(Config, HeightMapOfASphereGivesTheSphere) {
   // The map's spacing is a quarter of the lattice's: bilinear interpolation moves the gap by at
   // most spacing²/(8R), far below the approach a²/R (a/h = 10 here).
   const int n = 161;
-  const double spacing = 0.25 * 1e-4, h = 1e-4;
+  const double spacing = 0.25 * 1e-4;  // the lattice's h = 1.0e-4 below
   const std::vector<double> z = sphere_heights(n, spacing);
   std::ostringstream csv;
   csv.precision(17);

@@ -236,7 +236,9 @@ TEST(Grid, CutCellsMatchIndependentQuadrature) {
       EXPECT_NEAR(g.P[k], ref, 1e-11 * full) << "element " << k;
       if (g.area[k] < h * h * (1 - 1e-9)) {
         ++cut;
-        if (!c.hertz) EXPECT_NEAR(g.area[k], ref / p, 1e-11 * h * h);
+        if (!c.hertz) {
+          EXPECT_NEAR(g.area[k], ref / p, 1e-11 * h * h);
+        }
       }
     }
     EXPECT_GT(cut, 4);

@@ -27,8 +27,9 @@ CentreGeometry geometry_about(const ContactProblem& p, const Eigen::Vector2d& c,
   for (int k = 0; k < N; ++k) {
     const Eigen::Vector2d d(p.grid.x[k] - c.x(), p.grid.y[k] - c.y());
     geo.r[k] = d.norm();
-    geo.th.col(k) =
-        geo.r[k] > 1e-12 * L ? Eigen::Vector2d(-d.y(), d.x()) / geo.r[k] : Eigen::Vector2d(1.0, 0.0);
+    const bool off_centre = geo.r[k] > 1e-12 * L;
+    geo.th(0, k) = off_centre ? -d.y() / geo.r[k] : 1.0;  // by component (see set_directions)
+    geo.th(1, k) = off_centre ? d.x() / geo.r[k] : 0.0;
   }
   return geo;
 }
@@ -77,7 +78,10 @@ void set_directions(const Eigen::MatrixXd& A, const CentreGeometry& geo, const E
   Eigen::MatrixXd& APhi = dir.APhi;
   for (int k = 0; k < N; ++k) {
     const double cs = std::cos(psi[k]), sn = std::sin(psi[k]);
-    phi.col(k) = Eigen::Vector2d(cs * th(0, k) - sn * th(1, k), sn * th(0, k) + cs * th(1, k));
+    // Component by component: a Vector2d assigned to a column of a dynamic matrix makes GCC 12
+    // warn (-Warray-bounds) about the 8-wide AVX-512 load in Eigen's packet path, never taken here.
+    phi(0, k) = cs * th(0, k) - sn * th(1, k);
+    phi(1, k) = sn * th(0, k) + cs * th(1, k);
   }
   for (int l = 0; l < N; ++l) APhi.col(l) = A.col(2 * l) * phi(0, l) + A.col(2 * l + 1) * phi(1, l);
   for (int l = 0; l < N; ++l)
@@ -118,12 +122,14 @@ double turn_directions(const ContactProblem& p, const Eigen::MatrixXd& A, const 
   for (int k = 0; k < N; ++k) {
     const Eigen::Vector2d Fk = F.segment<2>(2 * k);
     if (sr.x[N + 1 + k] > 1e-9) {
-      V.col(k) = Eigen::Vector2d(-phi(1, k), phi(0, k));
+      V(0, k) = -phi(1, k);  // n̂_k, by component (see set_directions)
+      V(1, k) = phi(0, k);
       F0.segment<2>(2 * k) = Fk;
       const Eigen::Vector2d sk = gamma * r[k] * th.col(k) - u.segment<2>(2 * k);
       Cdiag[k] = std::max(phi.col(k).dot(sk), 0.0) / p.g[k];
     } else {
-      V.col(k) = Eigen::Vector2d(th(1, k), -th(0, k));  // r̂_k
+      V(0, k) = th(1, k);  // r̂_k
+      V(1, k) = -th(0, k);
       F0.segment<2>(2 * k) = th.col(k).dot(Fk) * th.col(k);
     }
   }
