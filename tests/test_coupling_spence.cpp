@@ -70,7 +70,9 @@ TEST(Spence, CONTACTDeckFromItsFirstLoad) {
   for (const double h : {2.0e-4, 1.0e-4}) {
     const DeckRun r = run_deck(h);
     ASSERT_EQ(r.stick_ratio.size(), 35u);
-    if (h == 2.0e-4) EXPECT_EQ(r.first_contact, 1);  // a = 0.1 mm at the first load: one element
+    if (h == 2.0e-4) {
+      EXPECT_EQ(r.first_contact, 1);  // a = 0.1 mm at the first load: one element
+    }
     double lo = 1.0, hi = 0.0;
     for (std::size_t k = 25; k < 35; ++k) {
       EXPECT_NEAR(r.stick_ratio[k], 0.5, 0.02) << "h = " << h << ", load " << k + 1;
