@@ -3,7 +3,7 @@
 
 For a set of random non-proportional stress histories (every component a sinusoid of random
 amplitude, phase and mean, fixed seed), prints for Findley and SWT at each hemisphere-grid spacing,
-with and without the tangent-plane climb: the planes evaluated per history, the time per history
+with and without the tangent-plane climb (and the invariant criteria's time, which need none): the planes evaluated per history, the time per history
 and the largest shortfall of the index below the largest any of the searches found for that
 history (the reference).
 
@@ -36,6 +36,10 @@ def main():
     args = parser.parse_args()
     sigma = histories(args.histories, args.steps)
     print(f"{args.histories} histories of {args.steps} steps; sigma_w {SIGMA_W:.3g} Pa, tau_w {TAU_W:.3g} Pa")
+    for criterion in ("crossland", "dang_van"):
+        start = time.perf_counter()
+        torslip.fatigue_index(sigma, criterion, sigma_w=SIGMA_W, tau_w=TAU_W)
+        print(f"{criterion}: {(time.perf_counter() - start) / len(sigma) * 1e3:.3f} ms/history (no plane search)")
     print(f"{'criterion':>9} {'grid':>6} {'climb':>5} {'planes':>7} {'ms/history':>10} {'max |error|':>12}")
     for criterion in ("findley", "swt"):
         rows, found = [], {}
