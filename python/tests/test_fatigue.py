@@ -78,3 +78,49 @@ def test_bad_input_is_refused_with_the_reason():
         torslip.fatigue_index(sigma, "findley", sigma_w=SIGMA_W, tau_w=1.9e8)
     with pytest.raises(ValueError, match="differ"):
         torslip.ruiz_parameter([1.0], [1.0, 2.0], [1.0])
+
+
+def smallest_ball_radius(points):
+    """An independent smallest enclosing ball: min r^2 over (c, r^2) with |p - c|^2 <= r^2, by SciPy's SLSQP."""
+    optimize = pytest.importorskip("scipy.optimize")
+    scale = np.abs(points).max()
+    p = points / scale
+    start = np.append(p.mean(axis=0), ((p - p.mean(axis=0)) ** 2).sum(axis=1).max())
+    cons = {"type": "ineq", "fun": lambda x: x[-1] - ((p - x[:-1]) ** 2).sum(axis=1)}
+    res = optimize.minimize(lambda x: x[-1], start, constraints=[cons], method="SLSQP", options={"ftol": 1e-14, "maxiter": 500})
+    assert res.success, res.message
+    return np.sqrt(res.x[-1]) * scale
+
+
+def random_histories(count=5, steps=24, seed=3):
+    rng = np.random.default_rng(seed)
+    t = 2 * np.pi * np.arange(steps) / steps
+    amp, phase, mean = rng.uniform(0, 2e8, (count, 1, 6)), rng.uniform(0, 2 * np.pi, (count, 1, 6)), rng.uniform(-1e8, 1e8, (count, 1, 6))
+    return mean + amp * np.sin(t[None, :, None] + phase)
+
+
+def test_crossland_amplitude_matches_an_independent_smallest_ball():
+    # Crossland's sqrt(J2) amplitude, recovered from its index, against SciPy's solve of the same ball.
+    alpha = 3.0 * TAU_W / SIGMA_W - np.sqrt(3.0)
+    for h in random_histories():
+        path = np.column_stack([(2 * h[:, 0] - h[:, 1] - h[:, 2]) / (2 * np.sqrt(3)), (h[:, 1] - h[:, 2]) / 2, h[:, 3], h[:, 4], h[:, 5]])
+        amplitude = torslip.fatigue_index(h, "crossland", sigma_w=SIGMA_W, tau_w=TAU_W) * TAU_W - alpha * h[:, :3].sum(axis=1).max() / 3
+        assert amplitude == pytest.approx(smallest_ball_radius(path), rel=1e-6)
+
+
+def test_findley_plane_stresses_match_an_independent_computation():
+    # On the plane the search returns, numpy's traction and SciPy's shear circle give the same index.
+    k = (2 * TAU_W - SIGMA_W) / (2 * np.sqrt(TAU_W * (SIGMA_W - TAU_W)))
+    for h in random_histories():
+        plane = torslip.critical_plane(h, "findley", sigma_w=SIGMA_W, tau_w=TAU_W)
+        n = plane["normal"]
+        tensors = np.array([[[s[0], s[5], s[4]], [s[5], s[1], s[3]], [s[4], s[3], s[2]]] for s in h])
+        traction = tensors @ n
+        normal = traction @ n
+        shear = traction - normal[:, None] * n
+        e1 = np.cross(n, np.eye(3)[np.argmin(abs(n))])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(n, e1)
+        tau_a = smallest_ball_radius(np.column_stack([shear @ e1, shear @ e2]))
+        expected = (tau_a + k * normal.max()) / (TAU_W * np.sqrt(1 + k * k))
+        assert plane["index"] == pytest.approx(expected, rel=1e-6)
