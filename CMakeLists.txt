@@ -53,6 +53,9 @@ find_package(Threads REQUIRED)
 # The physics and I/O library: every part of the data flow, one folder per part under src/.
 file(GLOB_RECURSE TORSLIP_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(torslip_core STATIC ${TORSLIP_SOURCES})
+# A rough surface is the same for a seed on any machine: no fused multiply-adds where -march=native
+# would allow them on one machine and not on another.
+set_source_files_properties(src/geometry/rough_surface.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(torslip_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                            $<INSTALL_INTERFACE:include> PRIVATE src)
 target_compile_options(torslip_core PRIVATE ${TORSLIP_WARNINGS})
