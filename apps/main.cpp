@@ -17,6 +17,7 @@
 #include "bench.hpp"
 #include "bench/accuracy.hpp"
 #include "bench/channels.hpp"
+#include "bench/stress.hpp"
 #include "bench/wear.hpp"
 #include "cycles.hpp"
 #include "exit_status.hpp"
@@ -51,6 +52,7 @@ struct BenchCommand {
   bool normal = false;
   bool accuracy = false;
   bool wear = false;
+  bool stress = false;
   std::vector<int> accuracy_grids = {20, 30, 40, 60, 80, 120, 160, 200, 300};
   std::string accuracy_csv;
   std::vector<std::string> accuracy_forms = {"hertz", "profile"};
@@ -147,6 +149,9 @@ void add_bench(CLI::App& app, BenchCommand& c) {
       ->capture_default_str();
   c.app->add_flag("--accuracy-machine-cache", c.accuracy_machine_cache,
                   "its runs warm only, on the machine's own FFTW wisdom cache (for the largest grids)");
+  c.app->add_flag("--stress", c.stress,
+                  "only one step's stress box (the contact plus 25 %, 32 depths) beside the tangential step, "
+                  "40, 100 and 300 elements across");
   c.app->add_flag("--channels", c.channels,
                   "only the load steps with a tangential force beside the moment, at 300 elements across");
 }
@@ -225,6 +230,7 @@ int bench_command(const BenchCommand& c) {
     return 0;
   }
   if (c.wear) return torslip::bench::wear_section(64, 100000, report);
+  if (c.stress) return torslip::bench::stress_section({40, 100, 300}, report);
   if (c.channels) {
     torslip::bench::channels_section(300, report);
     return 0;
