@@ -32,7 +32,8 @@ std::string stress_scene(int across) {
 }  // namespace
 
 int stress_section(const std::vector<int>& across, std::ostream& out) {
-  out << "| across | elements | box points | tangential step (s) | stress set-up (s) | stress box, one step (s) "
+  out << "| across | elements | box points | tangential step (s) | stress set-up (s) | stress box, one step "
+         "(s) "
          "| ratio | per step, 8 steps at once (s) | ratio | memory of the box (MiB) |\n"
          "|---|---|---|---|---|---|---|---|---|---|\n";
   for (int n : across) {
@@ -56,14 +57,15 @@ int stress_section(const std::vector<int>& across, std::ostream& out) {
     const StressRecord& r = stress.result();
     // The kernels of each depth made once for 8 load sets (what `apply` does for several steps).
     const StressField field(r.nx, r.ny, sim.grid().h, r.depths, scene.body1.nu);
-    const std::vector<SurfaceLoads> eight(8, body_loads(sim.grid(), (r.nx - sim.grid().nx) / 2, r.nx, r.ny, F, P, 1));
+    const std::vector<SurfaceLoads> eight(
+        8, body_loads(sim.grid(), (r.nx - sim.grid().nx) / 2, r.nx, r.ny, F, P, 1));
     t0 = std::chrono::steady_clock::now();
     field.apply(eight);
     const double batch = seconds_since(t0) / 8;
     const double bytes = StressField::bytes_needed(r.nx, r.ny, 1) + 7.0 * 8.0 * r.x.size() * r.depths.size();
-    out << "| " << n << " | " << sim.grid().size() << " | " << r.nx << " x " << r.ny << " | " << std::setprecision(3)
-        << step << " | " << setup << " | " << box << " | " << box / step << " | " << batch << " | " << batch / step << " | " << std::setprecision(4)
-        << bytes / (1 << 20) << " |\n"
+    out << "| " << n << " | " << sim.grid().size() << " | " << r.nx << " x " << r.ny << " | "
+        << std::setprecision(3) << step << " | " << setup << " | " << box << " | " << box / step << " | "
+        << batch << " | " << batch / step << " | " << std::setprecision(4) << bytes / (1 << 20) << " |\n"
         << std::flush;
   }
   return 0;
