@@ -198,6 +198,26 @@ TEST(Fatigue, RuizIsTheProductOfTensionTractionAndSlip) {
   EXPECT_THROW(ruiz_parameter(sigma, q, Eigen::VectorXd(2)), std::invalid_argument);
 }
 
+// A box of 2 depths × 3 points whose point (d, i) carries fully reversed tension of amplitude
+// (1 + i + 3d)·50 MPa: each index is its amplitude over σw, the largest at the last point.
+TEST(Fatigue, MapJudgesEachPointOfTheBoxAlone) {
+  const StressHistory unit = sinusoid(xx, 1.0, 0.0, 16);
+  std::vector<StressBox> boxes(16, StressBox(2, Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, 3)));
+  for (int s = 0; s < 16; ++s)
+    for (int d = 0; d < 2; ++d)
+      for (int i = 0; i < 3; ++i) boxes[s][d].col(i) = (1 + i + 3 * d) * 5.0e7 * unit.row(s).transpose();
+  for (const FatigueCriterion c : {FatigueCriterion::crossland, FatigueCriterion::findley}) {
+    const FatigueMap map = fatigue_map(boxes, c, steel);
+    for (int d = 0; d < 2; ++d)
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(map.index(d, i), (1 + i + 3 * d) * 5.0e7 / steel.sigma_w, 1e-8);
+    EXPECT_EQ(map.max_depth, 1);
+    EXPECT_EQ(map.max_point, 2);
+    EXPECT_NEAR(map.max, 0.75, 1e-8);
+  }
+  boxes[3].pop_back();
+  EXPECT_THROW(fatigue_map(boxes, FatigueCriterion::crossland, steel), std::invalid_argument);
+}
+
 TEST(Fatigue, BadLimitsAndNamesAreRefused) {
   const StressHistory h = sinusoid(xx, 1.0e8);
   EXPECT_THROW(parse_fatigue_criterion("crosland"), std::invalid_argument);

@@ -13,6 +13,9 @@
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "torslip/stress/stress.hpp"
 
 namespace torslip {
 
@@ -107,5 +110,18 @@ double fatigue_index(const StressHistory& history, FatigueCriterion criterion, c
 // Throws std::invalid_argument unless the limits suit the criterion (both positive; Findley:
 // σw/2 < τw < σw).
 void check_fatigue_limits(FatigueCriterion criterion, const FatigueLimits& limits);
+
+// The index at every point of a stress box over a cycle: boxes[s][d] is the (6 × points) stress
+// of step s at depth d (StressField's layout, every step the same depths and points). `index` is
+// (depths × points); the largest and where it is (depth and point indices; the caller maps them to
+// x, y, z). Each point's history is judged alone, as fatigue_index does.
+struct FatigueMap {
+  Eigen::MatrixXd index;
+  double max = 0.0;
+  int max_depth = 0;
+  int max_point = 0;
+};
+FatigueMap fatigue_map(const std::vector<StressBox>& boxes, FatigueCriterion criterion,
+                       const FatigueLimits& limits, const PlaneSearch& search = {});
 
 }  // namespace torslip
