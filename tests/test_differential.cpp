@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "combinations.hpp"
 #include "differential_runner.hpp"
 
 namespace torslip::testing {
@@ -215,11 +216,102 @@ TEST_P(EveryScene, EntryPointsAgreeAndInvariantsHold) {
               : to_step.empty() ? "same"
                                 : "DIFFERS",
               bracket_positions(scene, run).c_str(), seconds);
+  std::string features;
+  for (const std::string& f : scene_features(sim)) features += (features.empty() ? "" : "; ") + f;
+  std::printf("[features] %s | %s\n", rel.c_str(), features.c_str());
   std::fflush(stdout);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(scene_files()), test_name);
+
+}  // namespace
+}  // namespace torslip::testing
+
+namespace torslip::testing {
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// All the text of the files under `dir` with the extension `ext`.
+std::string all_text(const std::string& dir, const std::string& ext) {
+  std::string text;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(TORSLIP_SOURCE_DIR) / dir))
+    if (e.is_regular_file() && e.path().extension() == ext) text += read_text(e.path());
+  return text;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// Is the cover cited one that exists: a scene file, a C++ test, a Python test, a message in src/?
+std::string missing_cover(const std::string& c, const std::string& cpp, const std::string& src) {
+  const fs::path root(TORSLIP_SOURCE_DIR);
+  if (c.rfind("scene ", 0) == 0) return fs::exists(root / c.substr(6)) ? "" : "no scene file " + c.substr(6);
+  if (c.rfind("refused: \"", 0) == 0) {
+    const std::string text = c.substr(10, c.size() - 11);
+    return src.find(text) != std::string::npos ? "" : "no message in src/ holds \"" + text + "\"";
+  }
+  if (const auto at = c.find(".py::"); at != std::string::npos) {
+    const std::string file = c.substr(0, at + 3), name = c.substr(at + 5, c.find('[') - at - 5);
+    return read_text(root / file).find("def " + name + "(") != std::string::npos ? "" : "no Python test " + c;
+  }
+  if (const auto dot = c.find('.'); dot != std::string::npos && c.find(' ') == std::string::npos) {
+    const std::string suite = c.substr(0, dot), name = c.substr(dot + 1);
+    for (const char* macro : {"TEST(", "TEST_F(", "TEST_P("})
+      if (cpp.find(macro + suite + ", " + name + ")") != std::string::npos) return "";
+    return "no test " + c + " in tests/";
+  }
+  return "a cover that names nothing: " + c;
+}
+
+// tests/COMBINATIONS.md holds every pair of the features list once, with what covers it (or
+// UNTESTED, said), and each test, scene and message it cites exists.
+TEST(Combinations, EveryPairIsListedWithWhatCoversIt) {
+  const std::string table = read_text(fs::path(TORSLIP_SOURCE_DIR) / "tests/COMBINATIONS.md");
+  ASSERT_FALSE(table.empty()) << "no tests/COMBINATIONS.md: run scripts/combinations.py";
+  std::map<std::pair<std::string, std::string>, std::string> rows;
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("| ", 0) != 0 || line.rfind("| feature", 0) == 0 || line.rfind("| ---", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream in(line.substr(2));
+    for (std::string cell; std::getline(in, cell, '|');) cells.push_back(trim(cell));
+    ASSERT_GE(cells.size(), 3u) << line;
+    EXPECT_TRUE(rows.emplace(std::make_pair(cells[0], cells[1]), cells[2]).second)
+        << "listed twice: " << line;
+  }
+  const auto& f = feature_list();
+  const std::string cpp = all_text("tests", ".cpp"), src = all_text("src", ".cpp");
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t j = i + 1; j < f.size(); ++j) {
+      if (f[i].group == f[j].group && f[i].exclusive) continue;
+      ++pairs;
+      const auto it = rows.find({f[i].name, f[j].name});
+      if (it == rows.end()) {
+        ADD_FAILURE() << "tests/COMBINATIONS.md lacks " << f[i].name << " × " << f[j].name
+                      << ": run scripts/combinations.py";
+        continue;
+      }
+      if (it->second == "UNTESTED") continue;
+      std::istringstream covers(it->second);
+      for (std::string c; std::getline(covers, c, ';');) {
+        c = trim(c);
+        if (c.rfind("and ", 0) == 0) continue;  // "and N more scenes"
+        const std::string why = missing_cover(c, cpp, src);
+        EXPECT_EQ(why, "") << f[i].name << " × " << f[j].name;
+      }
+    }
+  EXPECT_EQ(rows.size(), pairs) << "tests/COMBINATIONS.md lists pairs the features list does not make";
+}
 
 }  // namespace
 }  // namespace torslip::testing
