@@ -36,8 +36,10 @@ struct Row {
 
 Row row_of(const StepData& d) {
   const ContactState& s = *d.state;
-  Row r{d.index, s.M,  s.motion.twist, s.motion.dx, s.motion.dy,
-        s.Fx,    s.Fy, d.dissipation,  d.residual,  d.iterations};
+  Row r;  // member by member: a partial brace list warns under -Wextra (missing initializers)
+  r.index = d.index, r.M = s.M, r.twist = s.motion.twist, r.dx = s.motion.dx, r.dy = s.motion.dy;
+  r.Fx = s.Fx, r.Fy = s.Fy, r.dissipation = d.dissipation, r.residual = d.residual;
+  r.iterations = d.iterations;
   r.cycle = d.cycle, r.jump = d.jump;
   if (d.wear) r.wear_volume = d.wear->volume(), r.wear_depth_max = d.wear->max_depth();
   if (d.normal_force) r.load = d.normal_force->sum();

@@ -35,9 +35,15 @@ struct Special {
   bool skip = false;  // not run here (why says where it is)
 };
 
-Special stop(RunStatus status, std::string why) { return {status, {}, std::move(why)}; }
+Special stop(RunStatus status, std::string why) {
+  Special s;  // member by member: a partial brace list warns under -Wextra (missing initializers)
+  s.status = status, s.why = std::move(why);
+  return s;
+}
 Special shortened(std::vector<std::pair<std::string, std::string>> shorten, std::string why) {
-  return {RunStatus::done, std::move(shorten), std::move(why)};
+  Special s;
+  s.shorten = std::move(shorten), s.why = std::move(why);
+  return s;
 }
 Special refused(std::string message, int exit, std::string why) {
   Special s;
