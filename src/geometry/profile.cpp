@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "torslip/common/memory.hpp"
@@ -97,12 +98,27 @@ WindowLattice window_lattice(const Eigen::Vector2d& size, const GridConfig& grid
   return L;
 }
 
-Eigen::VectorXd initial_gap(const ProfileConfig& profile, const WindowLattice& L) {
+Eigen::VectorXd body_roughness(const BodyShapeConfig& body, const WindowLattice& L) {
+  if (!body.rough) return {};
+  try {
+    return rough_surface(*body.rough, L.nx, L.ny, L.h);
+  } catch (const std::invalid_argument& e) {
+    std::ostringstream msg;
+    msg << e.what() << " on the lattice of h = " << L.h << " m; short_wavelength must be at least 2h ("
+        << 2.0 * L.h << " m), or give the grid h <= " << 0.5 * body.rough->short_wavelength << " m";
+    throw InputError(body.rough_mark, body.rough_key, msg.str());
+  }
+}
+
+Eigen::VectorXd initial_gap(const ProfileConfig& profile, const WindowLattice& L, bool smooth) {
   Eigen::VectorXd gap(L.cells());
   for (int iy = 0; iy < L.ny; ++iy)
     for (int ix = 0; ix < L.nx; ++ix)
       gap[ix + static_cast<long long>(L.nx) * iy] =
           body_height(profile.body1, L.x(ix), L.y(iy)) + body_height(profile.body2, L.x(ix), L.y(iy));
+  if (!smooth)
+    for (const BodyShapeConfig* body : {&profile.body1, &profile.body2})
+      if (body->rough) gap -= body_roughness(*body, L);
   const double lowest = gap.minCoeff();
   if (std::isfinite(lowest)) gap.array() -= lowest;
   return gap;

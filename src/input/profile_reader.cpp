@@ -89,9 +89,39 @@ HeightMapConfig read_height_map(const Reader& r, const Node& n, const std::strin
   return hm;
 }
 
+// rough: {rms, hurst, long_wavelength, short_wavelength, seed, rolloff}; the lattice checks
+// short_wavelength >= 2h once h is known (initial_gap).
+void read_rough(const Reader& r, const Node& n, const std::string& path, BodyShapeConfig& s) {
+  const Map m(r, n, path, {"rms", "hurst", "long_wavelength", "short_wavelength", "seed", "rolloff"});
+  RoughSurfaceSpec spec;
+  spec.rms = m.positive("rms");
+  spec.hurst = m.number("hurst");
+  if (!(spec.hurst > 0.0 && spec.hurst < 1.0))
+    r.fail(m.require("hurst"), m.path("hurst"),
+           "the Hurst exponent must lie strictly between 0 and 1, got " + m.require("hurst").Scalar());
+  spec.long_wavelength = m.positive("long_wavelength");
+  spec.short_wavelength = m.positive("short_wavelength");
+  if (!(spec.short_wavelength < spec.long_wavelength))
+    r.fail(m.require("short_wavelength"), m.path("short_wavelength"),
+           "must be below long_wavelength (" + m.require("long_wavelength").Scalar() + "), got " +
+               m.require("short_wavelength").Scalar());
+  spec.seed = static_cast<std::uint64_t>(m.integer("seed", 0));
+  if (m.has("rolloff")) {
+    const Node v = m.require("rolloff");
+    const std::string word = v.IsScalar() ? v.Scalar() : "";
+    if (word != "true" && word != "false")
+      r.fail(v, m.path("rolloff"), "expected true or false, got " + word);
+    spec.rolloff = word == "true";
+  }
+  s.rough = spec;
+  s.rough_mark = r.mark(m.require("short_wavelength"));
+  s.rough_key = m.path("short_wavelength");
+}
+
 BodyShapeConfig read_body_shape(const Reader& r, const Node& n, const std::string& path) {
   std::vector<std::string> known = shape_words;
   known.push_back("height_map");
+  known.push_back("rough");
   const Map m(r, n, path, known);
   BodyShapeConfig s;
   s.mark = r.mark(n);
@@ -99,6 +129,7 @@ BodyShapeConfig read_body_shape(const Reader& r, const Node& n, const std::strin
   s.kind = static_cast<Kind>(i);
   read_shape(r, m.require(shape_words[i]), m.path(shape_words[i]), s.kind, s);
   if (m.has("height_map")) s.height_map = read_height_map(r, m.require("height_map"), m.path("height_map"));
+  if (m.has("rough")) read_rough(r, m.require("rough"), m.path("rough"), s);
   return s;
 }
 
@@ -113,7 +144,9 @@ ProfileConfig read_profile(const Reader& r, const Node& n, const std::string& pa
   pc.P = m.positive("P");
   if (pc.body1.kind == Kind::flat && pc.body2.kind == Kind::flat && !pc.body1.height_map &&
       !pc.body2.height_map)
-    r.fail(n, path, "two flat bodies touch everywhere at once; give one of them a shape or a height_map");
+    r.fail(n, path,
+           "two flat bodies touch everywhere at once; give one of them a shape or a height_map (a rough "
+           "flat on a flat needs a periodic window, which this version does not have)");
   if (m.has("window")) {
     const Node wn = m.require("window");
     const Map w(r, wn, m.path("window"), {"size"});

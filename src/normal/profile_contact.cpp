@@ -51,7 +51,7 @@ Eigen::Vector2d default_window(const ProfileConfig& profile, double E_star) {
     const NormalOperator K(L, E_star);
     NormalOptions coarse;
     coarse.tolerance = 1e-6;
-    const NormalSolution s = solve_normal(K, initial_gap(profile, L), profile.P, coarse);
+    const NormalSolution s = solve_normal(K, initial_gap(profile, L, /*smooth=*/true), profile.P, coarse);
     const ContactExtent e = contact_extent(L, s.pressure);
     if (e.touches()) {
       if (e.edge_x) W.x() *= 2.0;

@@ -62,11 +62,11 @@ double virgin_traction(const SceneReference& ref, double r, double c) {
 
 namespace {
 
-// A profile contact of two spheres (or a sphere on a flat) without height maps is Hertz's: its
-// radii (infinity for a flat), else none.
+// A profile contact of two spheres (or a sphere on a flat) without height maps or roughness is
+// Hertz's: its radii (infinity for a flat), else none.
 std::optional<std::pair<double, double>> profile_spheres(const ProfileConfig& p) {
   auto radius = [](const BodyShapeConfig& b) -> std::optional<double> {
-    if (b.height_map) return std::nullopt;
+    if (b.height_map || b.rough) return std::nullopt;
     if (b.kind == BodyShapeConfig::Kind::sphere) return b.R;
     if (b.kind == BodyShapeConfig::Kind::flat) return std::numeric_limits<double>::infinity();
     return std::nullopt;

@@ -18,6 +18,7 @@
 #include "run_report.hpp"
 #include "torslip/analysis/run_cycles.hpp"
 #include "torslip/normal/profile_contact.hpp"
+#include "torslip/output/profile_group.hpp"
 #include "torslip/output/recorders.hpp"
 #include "torslip/output/stress_group.hpp"
 #include "torslip/reference/scene_reference.hpp"
@@ -400,6 +401,7 @@ RunStatus run_scene(const SceneConfig& scene, const RunOptions& opt, std::ostrea
     write_reference_group(h5, scene, sim.targets());
   write_cycles_group(h5, cycle_table(record.loops()));
   if (stress) write_stress_group(h5, stress->result());
+  if (const ProfileContact* pc = sim.profile()) write_profile_group(h5, *scene.contact.profile, pc->lattice);
   if (status != RunStatus::done) {
     err << "torslip: " << message << "\n";
     return status;

@@ -31,8 +31,14 @@ WindowLattice window_lattice(const Eigen::Vector2d& size, const GridConfig& grid
 // (its heights point towards the other body), bilinear between its points, zero beyond it.
 double body_height(const BodyShapeConfig& body, double x, double y);
 
-// The gap before loading at every cell of the lattice: body_height of both bodies, shifted so
-// that its smallest value is 0 (the first point of contact), m.
-Eigen::VectorXd initial_gap(const ProfileConfig& profile, const WindowLattice& lattice);
+// One body's `rough` roughness on the lattice (rough_surface.hpp), heights towards the other body,
+// m, entry ix + nx iy; empty without `rough`. Throws InputError at short_wavelength when it is
+// below two cells.
+Eigen::VectorXd body_roughness(const BodyShapeConfig& body, const WindowLattice& lattice);
+
+// The gap before loading at every cell of the lattice: body_height of both bodies less their
+// roughness (smooth = true: without it, for the coarse lattices that place the window), shifted
+// so that its smallest value is 0 (the first point of contact), m.
+Eigen::VectorXd initial_gap(const ProfileConfig& profile, const WindowLattice& lattice, bool smooth = false);
 
 }  // namespace torslip

@@ -9,6 +9,7 @@
 
 #include "torslip/elastic/operator_kind.hpp"
 #include "torslip/errors.hpp"
+#include "torslip/geometry/rough_surface.hpp"
 
 namespace torslip {
 
@@ -72,6 +73,11 @@ struct BodyShapeConfig {
   double length = 0.0;        // cylinder: length of its straight part along x, m
   double crown_radius = 0.0;  // cylinder: radius of its crowned ends beyond it, m (0: sharp ends)
   std::optional<HeightMapConfig> height_map;
+  // A random roughness added on the lattice (its heights towards the other body, as a height map's);
+  // rough_mark and rough_key: where short_wavelength was given, for the lattice's check of it.
+  std::optional<RoughSurfaceSpec> rough;
+  Mark rough_mark;
+  std::string rough_key;
   Mark mark;
 };
 
