@@ -135,9 +135,10 @@ def test_sigint_stops_a_run_between_steps(tmp):
 
 def test_a_step_releases_the_gil():
     # A Python thread keeps running while one long step is solved: with the GIL held it could
-    # not run at all inside the call (the switch interval is 5 ms; the step takes far longer).
+    # not run at all inside the call (the switch interval is 5 ms; the step, on some 51 000
+    # elements, takes far longer: 24 ms on 12 800 elements was too close to the 30 ms asked).
     scene = torslip._scene.scene_dict(ROOT / "configs/deresiewicz.yaml")
-    scene["grid"] = {"n": 128}
+    scene["grid"] = {"n": 256}
     sim = torslip.Simulation(scene)
     ticks, stop = [], threading.Event()
 
