@@ -32,7 +32,7 @@ CycleEnergyBalance cycle_energy_balance(const std::string& run_path) {
 CycleEnergyBalance cycle_energy_balance(const std::vector<CycleRow>& rows, const LoopSeries& series) {
   CycleEnergyBalance b;
   b.rows = rows.size();
-  for (const CycleRow& r : rows) b.table_energy += r.cycle.count * (r.energy / r.cycle.count);
+  for (const CycleRow& r : rows) b.table_energy += r.energy;  // a row's energy is count x per cycle
   b.run_dissipation = series.size() == 0 ? 0.0 : series.dissipation.back() - series.dissipation.front();
   return b;
 }
