@@ -11,6 +11,7 @@ PACKAGES=(
   clang-format universal-ctags         # the code-shape check (scripts/check_shape.sh)
   python3 python3-matplotlib python3-h5py python3-numpy  # plots
   python3-dev pybind11-dev python3-pybind11 python3-yaml python3-pandas python3-pytest python3-distributed  # the Python module
+  python3-scipy                        # the fatigue tests' independent checks (python/tests/test_fatigue.py)
 )
 
 missing=()
